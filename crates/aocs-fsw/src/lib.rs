@@ -12,8 +12,12 @@
 #![no_std]
 #![cfg_attr(test, allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic))]
 
+#[cfg(test)]
+extern crate std;
+
 pub mod attitude;
 pub mod error;
+pub mod laws;
 
 pub use error::{ConfigError, Problem};
 

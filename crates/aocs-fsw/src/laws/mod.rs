@@ -1,0 +1,33 @@
+//! Attitude control laws of Sidi §7.2 and the PID controller.
+//!
+//! The four attitude error laws (Euler angle, direction-cosine error matrix, Euler axis,
+//! quaternion) share one structure, [`ErrorLawConfig`] and [`LawOutput`]:
+//!
+//! `T = K ∘ e − K_d ∘ ω_BR + K_d ∘ ω_com + I ∘ ω̇_com`, scaled as a whole into the torque
+//! limits (§7.4.3), where `e` is the law's attitude error signal, `ω_BR` the body rate
+//! relative to the reference frame (§4.7.6: `ω_BR = ω_BI − A ω_RI`) and the last two
+//! terms the optional feed-forward of the commanded rate and acceleration (§7.3.2,
+//! `K1 = K_d`, `K2 = I`). The rate term has the stabilising sign: the book prints
+//! `+K_d ω` (Eqs. 7.2.2, 7.2.10, 7.2.12, 7.2.15), which is positive rate feedback.
+//!
+//! Which law to use: the quaternion law (Eq. 7.2.15) is the default for large angles;
+//! the Euler-angle law (Eq. 7.2.2) only for small angles away from the sequence's
+//! singularity (§7.2.5 comparison).
+
+mod dcm;
+mod error_law;
+mod euler_angle;
+mod euler_axis;
+mod gains;
+mod pid;
+mod quaternion;
+mod saturation;
+
+pub use dcm::DcmLaw;
+pub use error_law::{ErrorLawConfig, FeedForward, LawOutput, LawStatus, RateInput};
+pub use euler_angle::{EulerAngleLaw, EulerAngleLawConfig};
+pub use euler_axis::{EulerAxisLaw, error_matrix, euler_axis_error};
+pub use gains::{AxisGains, LoopShape, PdGains};
+pub use pid::{Pid, PidConfig, PidOutput, PidStatus};
+pub use quaternion::QuaternionLaw;
+pub use saturation::{Scaled, scale_into_limits};
