@@ -18,6 +18,7 @@ extern crate std;
 pub mod attitude;
 pub mod error;
 pub mod laws;
+pub mod slew;
 
 pub use error::{ConfigError, Problem};
 
