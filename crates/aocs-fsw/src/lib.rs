@@ -12,8 +12,15 @@
 #![no_std]
 #![cfg_attr(test, allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic))]
 
+#[cfg(test)]
+extern crate std;
+
 pub mod attitude;
+pub mod capacity;
 pub mod error;
+pub mod events;
+pub mod fsw;
+pub mod modes;
 
 pub use error::{ConfigError, Problem};
 
