@@ -18,6 +18,7 @@ extern crate std;
 pub mod attitude;
 pub mod capacity;
 pub mod error;
+pub mod estimation;
 pub mod events;
 pub mod fsw;
 pub mod modes;
