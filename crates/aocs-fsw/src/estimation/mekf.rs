@@ -133,7 +133,8 @@ impl Mekf {
         let mut phi = Mat6::identity();
         phi.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() - skew(&omega) * dt));
         phi.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-Matrix3::identity() * dt));
-        let (sv2, su2) = (self.config.gyro_angle_random_walk.powi(2), self.config.gyro_rate_random_walk.powi(2));
+        let (sv, su) = (self.config.gyro_angle_random_walk, self.config.gyro_rate_random_walk);
+        let (sv2, su2) = (sv * sv, su * su);
         let mut q = Mat6::zeros();
         q.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * (sv2 * dt + su2 * dt * dt * dt / 3.0)));
         q.fixed_view_mut::<3, 3>(0, 3).copy_from(&(Matrix3::identity() * (-su2 * dt * dt / 2.0)));
