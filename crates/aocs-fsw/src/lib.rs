@@ -16,8 +16,13 @@
 extern crate std;
 
 pub mod attitude;
+pub mod capacity;
 pub mod error;
+pub mod estimation;
+pub mod events;
+pub mod fsw;
 pub mod laws;
+pub mod modes;
 pub mod slew;
 
 pub use error::{ConfigError, Problem};
