@@ -2,8 +2,10 @@
 
 mod earth_sensor;
 mod mekf;
+mod rate;
 mod triad;
 
 pub use earth_sensor::{angles_from_nadir, nadir_from_angles};
 pub use mekf::{Mekf, MekfConfig, Update};
+pub use rate::{RateEstimate, RateEstimator, RateEstimatorConfig, RateStatus};
 pub use triad::triad;
