@@ -21,6 +21,7 @@ pub mod error;
 pub mod estimation;
 pub mod events;
 pub mod fsw;
+pub mod guidance;
 pub mod laws;
 pub mod modes;
 pub mod slew;
