@@ -12,6 +12,7 @@
 #![no_std]
 #![cfg_attr(test, allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic))]
 
+pub mod actuation;
 pub mod attitude;
 pub mod error;
 

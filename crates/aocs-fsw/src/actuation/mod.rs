@@ -1,0 +1,8 @@
+//! Actuator command generation: from a body-torque command to wheel, magnetic-torquer
+//! and thruster commands.
+
+mod linalg;
+pub mod wheels;
+
+pub use linalg::{SINGULARITY_TOLERANCE, inverse3, right_pseudo_inverse};
+pub use wheels::{MAX_WHEELS, WheelCommand, WheelDistribution, WheelSaturation, WheelSetConfig};
