@@ -6,3 +6,10 @@ pub mod wheels;
 
 pub use linalg::{SINGULARITY_TOLERANCE, inverse3, right_pseudo_inverse};
 pub use wheels::{MAX_WHEELS, WheelCommand, WheelDistribution, WheelSaturation, WheelSetConfig};
+pub mod bdot;
+pub mod magnetic;
+
+pub use bdot::{Bdot, BdotCommand, BdotConfig};
+pub use magnetic::{
+    MagneticCommand, MagneticControl, MagneticControlConfig, WheelAxis, dipole_for_torque, dipole_torque,
+};
