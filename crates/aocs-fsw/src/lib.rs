@@ -15,6 +15,7 @@
 pub mod actuation;
 pub mod attitude;
 pub mod error;
+pub mod momentum;
 
 pub use error::{ConfigError, Problem};
 
