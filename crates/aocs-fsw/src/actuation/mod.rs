@@ -13,3 +13,6 @@ pub use bdot::{Bdot, BdotCommand, BdotConfig};
 pub use magnetic::{
     MagneticCommand, MagneticControl, MagneticControlConfig, WheelAxis, dipole_for_torque, dipole_torque,
 };
+pub mod thrusters;
+
+pub use thrusters::{MAX_THRUSTERS, Thruster, ThrusterCommand, ThrusterSelection, ThrusterSetConfig, thrust_direction};
