@@ -16,3 +16,9 @@ pub use magnetic::{
 pub mod thrusters;
 
 pub use thrusters::{MAX_THRUSTERS, Thruster, ThrusterCommand, ThrusterSelection, ThrusterSetConfig, thrust_direction};
+pub mod four_thrusters;
+
+pub use four_thrusters::{FourThrusterConfig, FourThrusterControl};
+pub mod pwpf;
+
+pub use pwpf::{Pwpf, PwpfConfig, PwpfOutput};
