@@ -20,8 +20,7 @@ use crate::Vector3;
 use crate::error::{ConfigError, Problem, non_negative, positive};
 use nalgebra::SMatrix;
 
-/// Compile-time maximum number of thrusters.
-pub const MAX_THRUSTERS: usize = 16;
+pub use crate::capacity::MAX_THRUSTERS;
 const MAX_PAIRS: usize = MAX_THRUSTERS / 2;
 
 /// Smallest `-cos` of the angle between two torque directions for them to count as an

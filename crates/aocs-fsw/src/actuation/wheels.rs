@@ -13,8 +13,7 @@ use crate::Vector3;
 use crate::error::{ConfigError, Problem, positive};
 use nalgebra::SMatrix;
 
-/// Compile-time maximum number of wheels.
-pub const MAX_WHEELS: usize = 6;
+pub use crate::capacity::MAX_WHEELS;
 
 /// 3 x [`MAX_WHEELS`] wheel axis matrix `W` (columns = spin axes in body axes).
 pub type AxisMatrix = SMatrix<f64, 3, MAX_WHEELS>;
