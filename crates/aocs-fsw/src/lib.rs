@@ -15,6 +15,7 @@
 #[cfg(test)]
 extern crate std;
 
+pub mod actuation;
 pub mod attitude;
 pub mod capacity;
 pub mod error;
@@ -22,6 +23,7 @@ pub mod estimation;
 pub mod events;
 pub mod fsw;
 pub mod modes;
+pub mod momentum;
 
 pub use error::{ConfigError, Problem};
 
