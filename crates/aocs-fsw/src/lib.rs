@@ -13,7 +13,9 @@
 #![cfg_attr(test, allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic))]
 
 pub mod attitude;
+pub mod bias;
 pub mod error;
+pub mod spin;
 
 pub use error::{ConfigError, Problem};
 

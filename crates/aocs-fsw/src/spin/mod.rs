@@ -1,0 +1,3 @@
+//! Spin stabilisation: ΔV-stage spin sizing, nutation control, despin and denutation,
+//! nutation dampers, dual-spin stability (Sidi Ch. 6) and precession of a spinning
+//! spacecraft by gas-jet kicks (Reasenberg TM98-05).
