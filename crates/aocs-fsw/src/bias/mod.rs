@@ -15,4 +15,5 @@
 pub mod analysis;
 pub mod filter;
 pub mod roll_yaw;
+pub mod thruster_pulses;
 pub mod whecon;
