@@ -8,3 +8,4 @@ pub mod delta_v;
 pub mod despin;
 pub mod dual_spin;
 pub mod fuel;
+pub mod precession;
