@@ -1,3 +1,12 @@
 //! # aocs-plant: the simulation plant (truth model)
 //!
 //! Independent of `aocs-fsw` by design: its own types, its own conventions.
+//!
+//! - [`dynamics`]: rigid body with wheels (gyrostat), quaternion kinematics, the plant's
+//!   attitude convention.
+//! - [`integrator`]: fixed-step RK4 and adaptive Dormand-Prince 5(4).
+//! - [`error`]: construction-time configuration errors and checks.
+
+pub mod dynamics;
+pub mod error;
+pub mod integrator;
