@@ -11,6 +11,8 @@
 //!   local-extrapolation and step-size control, for reference runs where the step is to be
 //!   chosen by an error tolerance instead of by the scenario.
 
+use nalgebra::Vector3;
+
 use crate::error::{PlantConfigError, Problem, positive};
 
 /// Scratch space for one classic RK4 step of an `n`-dimensional system.
@@ -212,6 +214,26 @@ fn growth(err: f64) -> f64 {
     }
 }
 
+/// Cubic Hermite interpolation of a trajectory between two states a step `h` [s] apart:
+/// position `r0`, velocity `v0` at the start and `r1`, `v1` at the end; returns the
+/// position at the fraction `s` in [0, 1] of the step. Its error is fourth order in `h`,
+/// so the attitude can be integrated with RK4 against an orbit propagated separately
+/// without losing order (e.g. gravity-gradient torque at every RK4 stage).
+pub fn hermite_position(
+    r0: &Vector3<f64>,
+    v0: &Vector3<f64>,
+    r1: &Vector3<f64>,
+    v1: &Vector3<f64>,
+    h: f64,
+    s: f64,
+) -> Vector3<f64> {
+    let (s2, s3) = (s * s, s * s * s);
+    r0 * (2.0 * s3 - 3.0 * s2 + 1.0)
+        + v0 * (h * (s3 - 2.0 * s2 + s))
+        + r1 * (3.0 * s2 - 2.0 * s3)
+        + v1 * (h * (s3 - s2))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -246,6 +268,15 @@ mod tests {
         assert!((x[0] - 10f64.cos()).abs() < 1e-9 && (x[1] + 10f64.sin()).abs() < 1e-9, "{x:?}");
         let stats = dp.stats();
         assert!(stats.accepted > 10 && stats.forced == 0, "{stats:?}");
+    }
+
+    #[test]
+    fn hermite_interpolation_is_exact_for_cubics() {
+        let r = |t: f64| Vector3::new(t * t * t, 1.0 - t, 2.0 * t * t);
+        let v = |t: f64| Vector3::new(3.0 * t * t, -1.0, 4.0 * t);
+        let (t0, h) = (0.5, 2.0);
+        let p = hermite_position(&r(t0), &v(t0), &r(t0 + h), &v(t0 + h), h, 0.3);
+        assert!((p - r(t0 + 0.3 * h)).norm() < 1e-13);
     }
 
     #[test]

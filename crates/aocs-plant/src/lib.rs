@@ -4,9 +4,12 @@
 //!
 //! - [`dynamics`]: rigid body with wheels (gyrostat), quaternion kinematics, the plant's
 //!   attitude convention.
+//! - [`environment`]: gravity gradient, geomagnetic field and torquers, solar pressure,
+//!   drag, engine misalignment.
 //! - [`integrator`]: fixed-step RK4 and adaptive Dormand-Prince 5(4).
 //! - [`error`]: construction-time configuration errors and checks.
 
 pub mod dynamics;
+pub mod environment;
 pub mod error;
 pub mod integrator;
