@@ -1,3 +1,9 @@
 //! # aocs-plant: the simulation plant (truth model)
 //!
 //! Independent of `aocs-fsw` by design: its own types, its own conventions.
+
+pub mod eclipse;
+pub mod ephemeris;
+pub mod error;
+pub mod orbit;
+pub mod rng;

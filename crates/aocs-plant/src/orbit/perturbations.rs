@@ -1,0 +1,101 @@
+//! Perturbing accelerations: earth oblateness J2 (Sidi §2.8.2), third bodies (§2.8.3)
+//! and solar radiation pressure (§2.8.4), each switchable.
+
+use super::CentralBody;
+use crate::eclipse::{ShadowModel, illumination};
+use crate::ephemeris::AU;
+use crate::error::{PlantConfigError, non_negative, positive};
+use nalgebra::Vector3;
+
+/// Solar radiation pressure on a cannonball spacecraft (Sidi Eq. 2.8.23).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SrpConfig {
+    /// Cross-section area A facing the sun [m²].
+    pub area: f64,
+    /// Pressure coefficient C_p [-]: 1 black body, 2 perfect retro-reflector (L1562).
+    pub pressure_coefficient: f64,
+    /// Momentum flux P at 1 AU [N/m²]; Sidi uses 4.5e-6 (§2.8.4) and 4.6e-6 (App. C),
+    /// 1358 W/m² / c = 4.53e-6 (notes T14).
+    pub pressure_at_1au: f64,
+    /// Shadow geometry; SRP is scaled by the illuminated fraction.
+    pub shadow: ShadowModel,
+}
+
+impl SrpConfig {
+    /// Checks the parameters.
+    ///
+    /// # Errors
+    /// `area` and `pressure_at_1au` >= 0, `pressure_coefficient` in [0, 2].
+    pub fn validate(&self) -> Result<(), PlantConfigError> {
+        non_negative("area", self.area)?;
+        crate::error::in_range("pressure_coefficient", self.pressure_coefficient, 0.0, 2.0)?;
+        non_negative("pressure_at_1au", self.pressure_at_1au)?;
+        Ok(())
+    }
+}
+
+/// Which perturbations the Cowell propagator adds to the central force.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Perturbations {
+    /// Earth oblateness J2 (Sidi Ex. 2.8.3).
+    pub j2: bool,
+    /// Solar third-body attraction (Sidi Eq. 2.8.16).
+    pub sun: bool,
+    /// Lunar third-body attraction (Sidi Eq. 2.8.16).
+    pub moon: bool,
+    /// Solar radiation pressure, when present (Sidi Eq. 2.8.23).
+    pub srp: Option<SrpConfig>,
+}
+
+impl Perturbations {
+    /// Checks the SRP parameters, when SRP is on.
+    ///
+    /// # Errors
+    /// As [`SrpConfig::validate`].
+    pub fn validate(&self) -> Result<(), PlantConfigError> {
+        self.srp.as_ref().map_or(Ok(()), SrpConfig::validate)
+    }
+}
+
+/// J2 perturbing acceleration [m/s²] at inertial position `r` [m] (Sidi Ex. 2.8.3,
+/// L1438): with A = ½ J2 R_e², a = μA [x(15z²/r⁷ − 3/r⁵), y(15z²/r⁷ − 3/r⁵),
+/// z(15z²/r⁷ − 9/r⁵)]. The planet's pole is the inertial Z axis.
+pub fn j2_acceleration(r: &Vector3<f64>, body: &CentralBody) -> Vector3<f64> {
+    let rn = r.norm();
+    let r2 = rn * rn;
+    let k = 1.5 * body.j2 * body.mu * (body.radius * body.radius) / rn.powi(5);
+    let z2 = 5.0 * r.z * r.z / r2;
+    -k * Vector3::new(r.x * (1.0 - z2), r.y * (1.0 - z2), r.z * (3.0 - z2))
+}
+
+/// Third-body perturbing acceleration [m/s²], the exact form of Sidi Eq. 2.8.16:
+/// μ_p (ρ/ρ³ − r_p/r_p³), with ρ = r_p − r from the spacecraft to the body.
+pub fn third_body_acceleration(r: &Vector3<f64>, body_position: &Vector3<f64>, body_mu: f64) -> Vector3<f64> {
+    let rho = body_position - r;
+    body_mu * (rho / rho.norm().powi(3) - body_position / body_position.norm().powi(3))
+}
+
+/// SRP acceleration [m/s²] on a spacecraft of mass `mass` [kg] at `r` [m] with the sun
+/// at `sun` [m]: |F| = P A C_p (Sidi Eq. 2.8.23) scaled by (1 AU/d)² and by the
+/// illuminated fraction, directed away from the sun.
+pub fn srp_acceleration(
+    r: &Vector3<f64>,
+    sun: &Vector3<f64>,
+    mass: f64,
+    srp: &SrpConfig,
+    earth_radius: f64,
+) -> Vector3<f64> {
+    let lit = illumination(srp.shadow, r, sun, earth_radius);
+    if lit == 0.0 || mass <= 0.0 {
+        return Vector3::zeros();
+    }
+    let away = r - sun;
+    let d = away.norm();
+    let pressure = srp.pressure_at_1au * (AU / d).powi(2);
+    (lit * pressure * srp.area * srp.pressure_coefficient / mass) * (away / d)
+}
+
+/// Validates a positive mass [kg].
+pub(crate) fn check_mass(mass: f64) -> Result<f64, PlantConfigError> {
+    positive("initial_mass", mass)
+}
