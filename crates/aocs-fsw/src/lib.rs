@@ -23,8 +23,10 @@ pub mod error;
 pub mod estimation;
 pub mod events;
 pub mod fsw;
+pub mod laws;
 pub mod modes;
 pub mod momentum;
+pub mod slew;
 pub mod spin;
 
 pub use error::{ConfigError, Problem};
