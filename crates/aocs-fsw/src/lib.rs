@@ -15,7 +15,9 @@
 #[cfg(test)]
 extern crate std;
 
+pub mod actuation;
 pub mod attitude;
+pub mod bias;
 pub mod capacity;
 pub mod error;
 pub mod estimation;
@@ -24,7 +26,9 @@ pub mod fsw;
 pub mod guidance;
 pub mod laws;
 pub mod modes;
+pub mod momentum;
 pub mod slew;
+pub mod spin;
 
 pub use error::{ConfigError, Problem};
 

@@ -1,3 +1,22 @@
 //! # aocs-plant: the simulation plant (truth model)
 //!
 //! Independent of `aocs-fsw` by design: its own types, its own conventions.
+//!
+//! - [`dynamics`]: rigid body with wheels (gyrostat), quaternion kinematics, the plant's
+//!   attitude convention.
+//! - [`environment`]: gravity gradient, geomagnetic field and torquers, solar pressure,
+//!   drag, engine misalignment.
+//! - [`integrator`]: fixed-step RK4 and adaptive Dormand-Prince 5(4).
+//! - [`error`]: construction-time configuration errors and checks.
+//! - [`orbit`], [`ephemeris`], [`eclipse`]: two-body and Cowell orbits, burns, sun and moon,
+//!   shadow.
+//! - [`rng`]: reproducible random streams derived from (seed, stream id).
+
+pub mod dynamics;
+pub mod eclipse;
+pub mod environment;
+pub mod ephemeris;
+pub mod error;
+pub mod integrator;
+pub mod orbit;
+pub mod rng;
