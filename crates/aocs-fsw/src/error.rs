@@ -27,6 +27,9 @@ pub enum Problem {
     TooMany,
     /// Fewer items than the component needs.
     TooFew,
+    /// A valid request that this build of the flight software does not implement
+    /// (e.g. a mode without the actuators it needs).
+    Unsupported,
 }
 
 impl Problem {
@@ -41,6 +44,7 @@ impl Problem {
             Problem::Singular => "is singular",
             Problem::TooMany => "has more items than the capacity",
             Problem::TooFew => "has too few items",
+            Problem::Unsupported => "is not supported by this configuration",
         }
     }
 }

@@ -1,0 +1,196 @@
+//! The configuration of the whole flight software, validated once by `Fsw::try_new`.
+
+use super::InputLimits;
+use crate::Vector3;
+use crate::actuation::{BdotConfig, WheelSetConfig};
+use crate::attitude::Quaternion;
+use crate::capacity::MAX_WHEELS;
+use crate::error::{ConfigError, Problem, positive, positive3};
+use crate::estimation::MekfConfig;
+use crate::modes::{SensorStatus, SequenceConfig};
+use crate::momentum::{MagneticUnloadingConfig, NullSpaceConfig, NullSpaceTarget, UnloadTriggerConfig};
+
+/// Attitude determination: the filter and the noise of each attitude sensor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct EstimatorConfig {
+    /// Gyro noise, initial uncertainty and innovation gate of the filter.
+    pub mekf: MekfConfig,
+    /// Star-tracker 1-σ noise per axis [rad].
+    pub star_tracker_sigma: f64,
+    /// Fine sun sensor 1-σ noise per axis [rad].
+    pub sun_sigma: f64,
+    /// Coarse sun sensor 1-σ noise per axis [rad].
+    pub coarse_sun_sigma: f64,
+    /// Earth sensor 1-σ noise per axis [rad].
+    pub earth_sigma: f64,
+    /// Magnetometer direction 1-σ noise per axis [rad].
+    pub magnetometer_sigma: f64,
+}
+
+impl EstimatorConfig {
+    fn validate(&self) -> Result<(), ConfigError> {
+        positive("estimator.star_tracker_sigma", self.star_tracker_sigma)?;
+        positive("estimator.sun_sigma", self.sun_sigma)?;
+        positive("estimator.coarse_sun_sigma", self.coarse_sun_sigma)?;
+        positive("estimator.earth_sigma", self.earth_sigma)?;
+        positive("estimator.magnetometer_sigma", self.magnetometer_sigma).map(|_| ())
+    }
+}
+
+/// The reaction-wheel assembly as the flight software knows it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct WheelsConfig {
+    /// Geometry, torque limits and saturation policy (Sidi §7.3.4).
+    pub set: WheelSetConfig,
+    /// Spin inertia of each wheel [kg·m²] (slots beyond `set.count` unused).
+    pub inertia: [f64; MAX_WHEELS],
+    /// Decay rate of the null-space momentum of redundant sets [1/s] (Sidi §7.3.5);
+    /// `None` for no management.
+    pub null_space_gain: Option<f64>,
+    /// What the null-space momentum is driven to.
+    pub null_space_target: NullSpaceTarget,
+}
+
+impl WheelsConfig {
+    /// The null-space manager's configuration, if management is on.
+    pub fn null_space(&self) -> Option<NullSpaceConfig> {
+        self.null_space_gain.map(|gain| NullSpaceConfig {
+            gain,
+            wheel_inertia: self.inertia,
+            target: self.null_space_target,
+        })
+    }
+
+    /// Momentum of each wheel [N·m·s] from its speed [rad/s] (`h = J ω`).
+    pub fn momentum(&self, speed: &[f64; MAX_WHEELS]) -> [f64; MAX_WHEELS] {
+        core::array::from_fn(|i| speed.get(i).zip(self.inertia.get(i)).map_or(0.0, |(w, j)| w * j))
+    }
+
+    fn validate(&self) -> Result<(), ConfigError> {
+        self.inertia.iter().take(self.set.count).try_for_each(|&j| positive("wheels.inertia", j).map(|_| ()))
+    }
+}
+
+/// Magnetic unloading of the wheels (Sidi §7.5) with its hysteresis trigger.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct UnloadingConfig {
+    /// Cross-product law (gain, nominal momentum, dipole limit).
+    pub law: MagneticUnloadingConfig,
+    /// Start/stop thresholds on the excess momentum norm [N·m·s].
+    pub trigger: UnloadTriggerConfig,
+}
+
+/// The three-axis pointing law (Sidi Eq. 7.2.15) and its loop shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct PointingConfig {
+    /// Closed-loop natural frequency ωn [rad/s] (gains from Sidi Eq. 7.6.7).
+    pub natural_frequency: f64,
+    /// Damping ratio ζ.
+    pub damping: f64,
+    /// Per-axis torque limit of the law [N·m]; the vector is scaled as a whole.
+    pub torque_limit: Vector3,
+}
+
+/// Rate damping after separation or tumbling.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct RateDampingConfig {
+    /// B-dot with the magnetic torquers, when the spacecraft has them.
+    pub bdot: Option<BdotConfig>,
+    /// Rate-feedback gain of the wheels, `T = -K_d ω` [N·m·s/rad]; `None` for B-dot only.
+    pub wheel_gain: Option<Vector3>,
+}
+
+/// Sun pointing (sun acquisition, sun pointing and safe modes, Sidi Table 1.1 events 5-6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SunPointingConfig {
+    /// Body axis to point at the sun (Sidi §1.2: -X_B), unit vector.
+    pub body_axis: Vector3,
+    /// Roll rate about the sun line once pointed [rad/s] (Table 1.1: 0.5 deg/s).
+    pub roll_rate: f64,
+    /// Body rate commanded while the sun is not seen (sun search) [rad/s].
+    pub search_rate: Vector3,
+}
+
+/// Rate and acceleration limits of profiled slews (the `slew` mode).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct SlewLimits {
+    /// Eigen-axis rate limit [rad/s].
+    pub max_rate: f64,
+    /// Eigen-axis acceleration limit [rad/s²].
+    pub max_acceleration: f64,
+}
+
+/// Everything `Fsw::try_new` needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FswConfig {
+    /// FSW cycle period [s].
+    pub period: f64,
+    /// Principal moments of inertia [kg·m²], for gain design.
+    pub inertia: Vector3,
+    /// The mission sequence.
+    pub sequence: SequenceConfig,
+    /// Plausibility limits of the input checks.
+    pub input_limits: InputLimits,
+    /// Which sensors are fitted: faults of sensors that are not fitted are not raised.
+    pub fitted_sensors: SensorStatus,
+    /// Attitude determination.
+    pub estimator: EstimatorConfig,
+    /// Reaction wheels, if any.
+    pub wheels: Option<WheelsConfig>,
+    /// Saturation dipole of each magnetic torquer [A·m²], if any.
+    pub max_dipole: Option<f64>,
+    /// Magnetic unloading, if any (needs wheels and torquers).
+    pub unloading: Option<UnloadingConfig>,
+    /// Three-axis pointing law.
+    pub pointing: PointingConfig,
+    /// Rate damping.
+    pub rate_damping: RateDampingConfig,
+    /// Sun pointing.
+    pub sun_pointing: SunPointingConfig,
+    /// Profiled slews.
+    pub slew: SlewLimits,
+    /// Initial inertial pointing target of `fine_pointing` (reference -> body).
+    pub initial_target: Quaternion,
+}
+
+impl FswConfig {
+    /// Checks what the components do not check themselves.
+    ///
+    /// # Errors
+    /// The first inconsistent parameter.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        positive("period", self.period)?;
+        positive3("inertia", &self.inertia)?;
+        self.sequence.validate()?;
+        self.estimator.validate()?;
+        if let Some(w) = &self.wheels {
+            w.validate()?;
+        }
+        if let Some(m) = self.max_dipole {
+            positive("max_dipole", m)?;
+        }
+        if self.unloading.is_some() && (self.wheels.is_none() || self.max_dipole.is_none()) {
+            return Err(ConfigError::new("unloading", Problem::Inconsistent));
+        }
+        if self.rate_damping.bdot.is_some() && self.max_dipole.is_none() {
+            return Err(ConfigError::new("rate_damping.bdot", Problem::Inconsistent));
+        }
+        if self.sun_pointing.body_axis.try_normalize(1e-9).is_none() {
+            return Err(ConfigError::new("sun_pointing.body_axis", Problem::Singular));
+        }
+        positive("slew.max_rate", self.slew.max_rate)?;
+        positive("slew.max_acceleration", self.slew.max_acceleration)?;
+        if self.initial_target.try_normalize().is_none() {
+            return Err(ConfigError::new("initial_target", Problem::NotFinite));
+        }
+        Ok(())
+    }
+}
