@@ -4,7 +4,7 @@
 
 use super::{Commands, FswConfig, WheelsConfig};
 use crate::Vector3;
-use crate::actuation::WheelDistribution;
+use crate::actuation::{WheelDistribution, dipole_torque};
 use crate::capacity::MAX_WHEELS;
 use crate::error::ConfigError;
 use crate::momentum::{MagneticUnloading, NullSpaceManager, UnloadTrigger};
@@ -65,9 +65,16 @@ impl Actuators {
         self.wheels.as_ref().map_or([0.0; MAX_WHEELS], |(w, _, _)| w.momentum(speed))
     }
 
+    /// Total wheel momentum in body axes [N·m·s] from measured speeds [rad/s].
+    pub fn wheel_body_momentum(&self, speed: &[f64; MAX_WHEELS]) -> Vector3 {
+        self.wheels.as_ref().map_or(Vector3::zeros(), |(w, dist, _)| dist.body_momentum(&w.momentum(speed)))
+    }
+
     /// Commands for the body torque `torque` [N·m] and the extra dipole `dipole`
     /// [A·m²], given the wheel speeds [rad/s] and the measured field (body axes [T]) if
-    /// valid. Magnetic unloading adds its dipole when its trigger is on.
+    /// valid. Magnetic unloading adds its dipole when its trigger is on, and the wheels
+    /// are commanded `torque - m × B` so that they absorb the unloading torque instead
+    /// of the attitude (the momentum exchange of Sidi §7.5).
     pub fn command(
         &mut self,
         torque: &Vector3,
@@ -76,22 +83,32 @@ impl Actuators {
         field: Option<&Vector3>,
     ) -> Commands {
         let mut out = Commands::default();
-        let mut total_dipole = *dipole;
+        let unloading = self.unloading_dipole(speed, field);
+        out.dipole = self.max_dipole.map_or(Vector3::zeros(), |m| limit_dipole(&(dipole + unloading), m));
         if let Some((w, dist, ns)) = &mut self.wheels {
+            let compensation =
+                field.map_or(Vector3::zeros(), |b| dipole_torque(&limit_unloading(&out.dipole, &unloading), b));
             let null_rate = ns.as_ref().map_or([0.0; MAX_WHEELS], |m| m.step(dist, speed).momentum_rate);
-            out.wheel_torque = dist.step_managed(torque, &null_rate).momentum_rate;
-            if let (Some((law, trigger)), Some(b)) = (&mut self.unloading, field) {
-                let h_body = dist.body_momentum(&w.momentum(speed));
-                let cmd = law.step(&h_body, b);
-                if trigger.update(cmd.excess.norm()) && !cmd.inhibited {
-                    total_dipole += cmd.dipole;
-                }
-            }
+            out.wheel_torque = dist.step_managed(&(torque - compensation), &null_rate).momentum_rate;
             limit_wheels(&mut out.wheel_torque, &w.set.max_torque);
         }
-        out.dipole = self.max_dipole.map_or(Vector3::zeros(), |m| limit_dipole(&total_dipole, m));
         out
     }
+
+    /// The unloading dipole [A·m²] when the trigger is on (Sidi Eqs. 7.5.1-7.5.6).
+    fn unloading_dipole(&mut self, speed: &[f64; MAX_WHEELS], field: Option<&Vector3>) -> Vector3 {
+        let (Some((w, dist, _)), Some((law, trigger)), Some(b)) = (&self.wheels, &mut self.unloading, field) else {
+            return Vector3::zeros();
+        };
+        let cmd = law.step(&dist.body_momentum(&w.momentum(speed)), b);
+        if trigger.update(cmd.excess.norm()) && !cmd.inhibited { cmd.dipole } else { Vector3::zeros() }
+    }
+}
+
+/// The part of the limited total dipole that is unloading: the total when no other
+/// dipole is commanded, and nothing otherwise (B-dot torques are not compensated).
+fn limit_unloading(total: &Vector3, unloading: &Vector3) -> Vector3 {
+    if unloading.norm() > 0.0 { *total } else { Vector3::zeros() }
 }
 
 /// Non-finite wheel commands become 0 and every command is clipped to its limit [N·m].

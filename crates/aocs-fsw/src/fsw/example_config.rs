@@ -87,7 +87,8 @@ impl FswConfig {
                 roll_rate: 0.0,
                 search_rate: Vector3::new(0.0, 0.0, 0.5 * DEG),
             },
-            slew: SlewLimits { max_rate: 1.0 * DEG, max_acceleration: 0.05 * DEG },
+            // 78 % of the X-axis torque authority (0.2 N·m / 120 kg·m²) leaves margin for feedback.
+            slew: SlewLimits { max_rate: 3.0 * DEG, max_acceleration: 0.075 * DEG },
             initial_target: Quaternion::IDENTITY,
         }
     }

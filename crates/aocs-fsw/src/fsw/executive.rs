@@ -136,11 +136,12 @@ impl Fsw {
         self.record_fault_edges(faults, now, &mut events);
 
         let before = self.manager.mode();
-        let mut control = self.control(before, &checked, checked.dt);
+        let h_wheels = self.actuators.wheel_body_momentum(&speeds);
+        let mut control = self.control(before, &checked, checked.dt, &h_wheels);
         let inputs = self.guard_inputs(now, &control, &checked, faults);
         let mode = self.manager.step(&inputs, &mut events);
         if mode != before {
-            control = self.control(mode, &checked, 0.0);
+            control = self.control(mode, &checked, 0.0, &h_wheels);
         }
         let field = checked.frame.magnetometer.valid.then_some(&checked.frame.magnetometer.value);
         let commands = if mode == ModeId::Standby {
@@ -261,8 +262,9 @@ impl Fsw {
         self.faults = faults;
     }
 
-    /// The control of `mode` this cycle (`dt` [s] advances guidance clocks).
-    fn control(&mut self, mode: ModeId, checked: &CheckedFrame, dt: f64) -> Control {
+    /// The control of `mode` this cycle (`dt` [s] advances guidance clocks; `h_wheels`
+    /// is the wheel momentum in body axes [N·m·s]).
+    fn control(&mut self, mode: ModeId, checked: &CheckedFrame, dt: f64, h_wheels: &Vector3) -> Control {
         let rate = self.estimator.rate();
         let f = &checked.frame;
         match mode {
@@ -282,8 +284,23 @@ impl Fsw {
                     LawOutput { relative_rate: rate, derivative: torque, torque, scale: 1.0, ..Default::default() };
                 Control { torque, dipole, law, reference: None }
             }
-            _ => self.pointing(mode, checked, dt),
+            _ => {
+                let mut c = self.pointing(mode, checked, dt);
+                c.torque += self.gyroscopic_torque(h_wheels);
+                c
+            }
         }
+    }
+
+    /// Gyroscopic decoupling `ω × (I ω + h_w)` [N·m]: the coupling terms of Euler's
+    /// equation with wheels (Sidi §4.8, Eq. 4.8.14), cancelled so that each axis of the
+    /// law sees the double integrator it was designed for (large rates in slews, and
+    /// the wheels' stored momentum).
+    fn gyroscopic_torque(&self, h_wheels: &Vector3) -> Vector3 {
+        let w = self.estimator.rate();
+        let h = self.config.inertia.component_mul(&w) + h_wheels;
+        let t = w.cross(&h);
+        if t.iter().all(|x| x.is_finite()) { t } else { Vector3::zeros() }
     }
 
     /// Guidance for `mode` and the quaternion law (Sidi Eq. 7.2.15) to its reference.
@@ -363,9 +380,14 @@ impl Fsw {
             Some(_) => control.law.relative_rate.norm(),
             None => self.estimator.rate().norm(),
         };
+        // A slew is judged against its end attitude, not the moving profile reference.
+        let attitude_error = match self.manager.mode() {
+            ModeId::Slew => self.estimator.attitude().error_to(&self.target).angle(),
+            _ => control.law.error_angle,
+        };
         GuardInputs {
             time: now,
-            attitude_error: control.law.error_angle,
+            attitude_error,
             rate,
             sensors: checked.status(),
             wheel_momentum_fraction: 0.0,

@@ -24,6 +24,7 @@ pub enum Sensor {
 
 /// Validity of each sensor this cycle (after the flight software's own checks).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SensorStatus {
     /// Gyro usable.
     pub gyro: bool,
