@@ -7,3 +7,4 @@ pub mod ephemeris;
 pub mod error;
 pub mod orbit;
 pub mod rng;
+pub mod sensors;
