@@ -2,6 +2,7 @@
 //!
 //! Independent of `aocs-fsw` by design: its own types, its own conventions.
 
+pub mod actuators;
 pub mod eclipse;
 pub mod ephemeris;
 pub mod error;
