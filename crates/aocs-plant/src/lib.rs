@@ -12,6 +12,7 @@
 //!   shadow.
 //! - [`rng`]: reproducible random streams derived from (seed, stream id).
 
+pub mod actuators;
 pub mod dynamics;
 pub mod eclipse;
 pub mod environment;
@@ -20,3 +21,4 @@ pub mod error;
 pub mod integrator;
 pub mod orbit;
 pub mod rng;
+pub mod sensors;
