@@ -6,10 +6,12 @@
 //!   attitude convention.
 //! - [`environment`]: gravity gradient, geomagnetic field and torquers, solar pressure,
 //!   drag, engine misalignment.
+//! - [`flex`]: flexible panels and propellant slosh (modal appendages).
 //! - [`integrator`]: fixed-step RK4 and adaptive Dormand-Prince 5(4).
 //! - [`error`]: construction-time configuration errors and checks.
 
 pub mod dynamics;
 pub mod environment;
 pub mod error;
+pub mod flex;
 pub mod integrator;

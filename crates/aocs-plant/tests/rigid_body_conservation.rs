@@ -21,6 +21,7 @@ fn body(integrator: IntegratorChoice) -> RigidBody {
         initial_attitude: UnitQuaternion::from_euler_angles(0.3, -0.2, 0.1),
         initial_rate: Vector3::new(0.1, -0.1, 0.1),
         integrator,
+        ..RigidBodyConfig::default()
     })
     .unwrap()
 }

@@ -20,14 +20,19 @@
 //! - Kinetic energy (body plus rotors):
 //!   `T = 1/2 omega^T I omega + sum_i J_i Omega_i (Omega_i / 2 + g_i . omega)`.
 //!
+//! - Flexible panels and slosh (optional, [`crate::flex`]): `n` modal coordinates `eta`
+//!   coupled to the body equation (see [`crate::flex::appendage`]); their states follow
+//!   the wheel speeds, and `H` gains `C_body deta/dt`.
+//!
 //! Inputs are held constant over a step (zero-order hold); a state-dependent external
 //! torque (gravity gradient, ...) is evaluated at every integrator stage by
 //! [`RigidBody::step_with`].
 
-use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix3, UnitQuaternion, Vector3};
 
 use super::attitude::{dcm_body_from_inertial, from_scalar_last, quaternion_rate, to_scalar_last};
 use crate::error::{PlantConfigError, Problem, finite, finite3, positive, unit3};
+use crate::flex::{AppendageConfig, ModalSystem};
 use crate::integrator::{DormandPrince45, DormandPrinceConfig, Rk4};
 
 /// Number of attitude states ahead of the wheel speeds: quaternion (4) and rate (3).
@@ -78,6 +83,9 @@ pub struct RigidBodyConfig {
     pub initial_rate: Vector3<f64>,
     /// Integrator.
     pub integrator: IntegratorChoice,
+    /// Flexible appendages and slosh modes coupled to the body (Sidi Ch. 10); empty for a
+    /// rigid body.
+    pub appendages: Vec<AppendageConfig>,
 }
 
 impl Default for RigidBodyConfig {
@@ -89,6 +97,7 @@ impl Default for RigidBodyConfig {
             initial_attitude: UnitQuaternion::identity(),
             initial_rate: Vector3::zeros(),
             integrator: IntegratorChoice::Rk4,
+            appendages: Vec::new(),
         }
     }
 }
@@ -116,6 +125,9 @@ struct Gyrostat {
     axes: Vec<Vector3<f64>>,
     spin_inertia: Vec<f64>,
     max_torque: Vec<Option<f64>>,
+    modes: ModalSystem,
+    /// Inverse of the coupled mass matrix `[[I_red, C_body], [C_mode^T, M]]` (modes only).
+    coupled_inverse: DMatrix<f64>,
 }
 
 impl Gyrostat {
@@ -123,20 +135,64 @@ impl Gyrostat {
     fn derivative(&self, x: &[f64], u: &[f64], l: &Vector3<f64>, dx: &mut [f64]) {
         let q = [x[0], x[1], x[2], x[3]];
         let w = Vector3::new(x[4], x[5], x[6]);
-        let speeds = &x[RIGID_STATES..];
-        let mut h = self.inertia * w;
-        let mut rhs = *l;
-        for ((g, j), (om, ui)) in self.axes.iter().zip(&self.spin_inertia).zip(speeds.iter().zip(u)) {
-            h += g * (j * om);
+        let nw = self.axes.len();
+        let n = self.modes.len();
+        let speeds = &x[RIGID_STATES..RIGID_STATES + nw];
+        let (eta, eta_dot) = x[RIGID_STATES + nw..].split_at(n);
+        let h = self.momentum(&w, speeds, eta_dot);
+        let mut rhs = *l - w.cross(&h);
+        for (g, ui) in self.axes.iter().zip(u) {
             rhs -= g * *ui;
         }
-        rhs -= w.cross(&h);
-        let w_dot = self.reduced_inverse * rhs;
         dx[..4].copy_from_slice(&quaternion_rate(&q, &w));
+        let w_dot = if n == 0 {
+            self.reduced_inverse * rhs
+        } else {
+            let eta = DVector::from_column_slice(eta);
+            let eta_dot_v = DVector::from_column_slice(eta_dot);
+            let body = rhs - Vector3::from_iterator((&self.modes.stiffness_body * &eta).iter().copied());
+            let modal = &self.modes.modal_force - &self.modes.damping * &eta_dot_v - &self.modes.stiffness * &eta;
+            let full = DVector::from_iterator(3 + n, body.iter().chain(modal.iter()).copied());
+            let acc = &self.coupled_inverse * full;
+            let (modal_states, modal_rates) = dx[RIGID_STATES + nw..].split_at_mut(n);
+            modal_states.copy_from_slice(eta_dot);
+            modal_rates.copy_from_slice(&acc.as_slice()[3..]);
+            Vector3::new(acc[0], acc[1], acc[2])
+        };
         dx[4..RIGID_STATES].copy_from_slice(w_dot.as_slice());
-        for ((d, g), (j, ui)) in dx[RIGID_STATES..].iter_mut().zip(&self.axes).zip(self.spin_inertia.iter().zip(u)) {
+        let wheel_rates = &mut dx[RIGID_STATES..RIGID_STATES + nw];
+        for ((d, g), (j, ui)) in wheel_rates.iter_mut().zip(&self.axes).zip(self.spin_inertia.iter().zip(u)) {
             *d = ui / j - g.dot(&w_dot);
         }
+    }
+
+    /// Total angular momentum in body axes, `I w + sum J Omega g + C_body deta/dt` [N m s].
+    fn momentum(&self, w: &Vector3<f64>, speeds: &[f64], eta_dot: &[f64]) -> Vector3<f64> {
+        let mut h = self.inertia * w;
+        for ((g, j), om) in self.axes.iter().zip(&self.spin_inertia).zip(speeds) {
+            h += g * (j * om);
+        }
+        for (c, v) in self.modes.coupling_body.column_iter().zip(eta_dot) {
+            h += Vector3::new(c[0], c[1], c[2]) * *v;
+        }
+        h
+    }
+
+    /// Recomputes the inverses that depend on the inertia.
+    fn factorise(&mut self) -> Result<(), PlantConfigError> {
+        self.reduced_inverse = reduced_inverse(&self.inertia, &self.axes, &self.spin_inertia)?;
+        let n = self.modes.len();
+        if n == 0 {
+            return Ok(());
+        }
+        let reduced = self.reduced_inverse.try_inverse().ok_or(PlantConfigError::new("inertia", Problem::Singular))?;
+        let mut full = DMatrix::zeros(3 + n, 3 + n);
+        full.view_mut((0, 0), (3, 3)).copy_from(&reduced);
+        full.view_mut((0, 3), (3, n)).copy_from(&self.modes.coupling_body);
+        full.view_mut((3, 0), (n, 3)).copy_from(&self.modes.coupling_mode.transpose());
+        full.view_mut((3, 3), (n, n)).copy_from(&self.modes.mass);
+        self.coupled_inverse = full.try_inverse().ok_or(PlantConfigError::new("appendages", Problem::Singular))?;
+        Ok(())
     }
 }
 
@@ -209,14 +265,30 @@ impl RigidBody {
             }
             clips.push(w.max_motor_torque);
         }
-        let reduced_inverse = reduced_inverse(&config.inertia, &axes, &js)?;
+        let modes = ModalSystem::stack(&config.appendages)?;
+        for a in &config.appendages {
+            state.extend(a.initial_displacement.iter());
+        }
+        for a in &config.appendages {
+            state.extend(a.initial_velocity.iter());
+        }
+        let mut params = Gyrostat {
+            inertia: config.inertia,
+            reduced_inverse: Matrix3::identity(),
+            axes,
+            spin_inertia: js,
+            max_torque: clips,
+            modes,
+            coupled_inverse: DMatrix::zeros(0, 0),
+        };
+        params.factorise()?;
         let dormand_prince = match config.integrator {
             IntegratorChoice::Rk4 => None,
             IntegratorChoice::DormandPrince45(dp) => Some(DormandPrince45::try_new(dp, state.len())?),
         };
         let n = config.wheels.len();
         Ok(Self {
-            params: Gyrostat { inertia: config.inertia, reduced_inverse, axes, spin_inertia: js, max_torque: clips },
+            params,
             rk4: Rk4::new(state.len()),
             state,
             time: 0.0,
@@ -325,7 +397,18 @@ impl RigidBody {
 
     /// Wheel speeds relative to the body, in wheel order [rad/s].
     pub fn wheel_speeds(&self) -> &[f64] {
-        &self.state[RIGID_STATES..]
+        &self.state[RIGID_STATES..RIGID_STATES + self.params.axes.len()]
+    }
+
+    /// Modal displacements of the appendages, stacked in configuration order [m].
+    pub fn modal_displacements(&self) -> &[f64] {
+        let start = RIGID_STATES + self.params.axes.len();
+        &self.state[start..start + self.params.modes.len()]
+    }
+
+    /// Modal velocities of the appendages, stacked in configuration order [m/s].
+    pub fn modal_velocities(&self) -> &[f64] {
+        &self.state[RIGID_STATES + self.params.axes.len() + self.params.modes.len()..]
     }
 
     /// Axial angular momentum of each rotor in the inertial sense,
@@ -366,14 +449,9 @@ impl RigidBody {
     }
 
     /// Total angular momentum about the centre of mass in body axes,
-    /// `I omega + sum_i J_i Omega_i g_i` [N m s].
+    /// `I omega + sum_i J_i Omega_i g_i + C_body deta/dt` [N m s].
     pub fn angular_momentum_body(&self) -> Vector3<f64> {
-        let w = self.body_rate();
-        self.wheel_speeds()
-            .iter()
-            .zip(&self.params.axes)
-            .zip(&self.params.spin_inertia)
-            .fold(self.params.inertia * w, |h, ((om, g), j)| h + g * (j * om))
+        self.params.momentum(&self.body_rate(), self.wheel_speeds(), self.modal_velocities())
     }
 
     /// Total angular momentum in inertial components, `A^T H_B` [N m s]; constant without
@@ -382,8 +460,10 @@ impl RigidBody {
         self.dcm_body_from_inertial().transpose() * self.angular_momentum_body()
     }
 
-    /// Rotational kinetic energy of body and rotors,
-    /// `1/2 omega^T I omega + sum_i J_i Omega_i (Omega_i / 2 + g_i . omega)` [J].
+    /// Kinetic energy of body, rotors and appendages [J]:
+    /// `1/2 omega^T I omega + sum_i J_i Omega_i (Omega_i / 2 + g_i . omega)`
+    /// plus `omega^T C_body deta/dt + 1/2 deta/dt^T M deta/dt` (the modal terms are exact for
+    /// the symmetric panel models).
     pub fn kinetic_energy(&self) -> f64 {
         let w = self.body_rate();
         let rotors: f64 = self
@@ -393,7 +473,17 @@ impl RigidBody {
             .zip(&self.params.spin_inertia)
             .map(|((om, g), j)| j * om * (0.5 * om + g.dot(&w)))
             .sum();
-        0.5 * w.dot(&(self.params.inertia * w)) + rotors
+        let modes = &self.params.modes;
+        let eta_dot = DVector::from_column_slice(self.modal_velocities());
+        let w_d = DVector::from_column_slice(w.as_slice());
+        let modal = w_d.dot(&(&modes.coupling_body * &eta_dot)) + 0.5 * eta_dot.dot(&(&modes.mass * &eta_dot));
+        0.5 * w.dot(&(self.params.inertia * w)) + rotors + modal
+    }
+
+    /// Elastic energy stored in the appendages, `1/2 eta^T K eta` [J].
+    pub fn modal_potential_energy(&self) -> f64 {
+        let eta = DVector::from_column_slice(self.modal_displacements());
+        0.5 * eta.dot(&(&self.params.modes.stiffness * &eta))
     }
 
     /// Replaces the attitude (e.g. to start a scenario).
@@ -415,8 +505,10 @@ impl RigidBody {
     /// As [`RigidBody::try_new`] for `inertia`; the body is left unchanged on error.
     pub fn set_inertia(&mut self, inertia: &Matrix3<f64>) -> Result<(), PlantConfigError> {
         check_inertia("inertia", inertia)?;
-        self.params.reduced_inverse = reduced_inverse(inertia, &self.params.axes, &self.params.spin_inertia)?;
-        self.params.inertia = *inertia;
+        let mut params = self.params.clone();
+        params.inertia = *inertia;
+        params.factorise()?;
+        self.params = params;
         Ok(())
     }
 }
