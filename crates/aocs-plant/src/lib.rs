@@ -22,3 +22,4 @@ pub mod flex;
 pub mod integrator;
 pub mod orbit;
 pub mod rng;
+pub mod sensors;
