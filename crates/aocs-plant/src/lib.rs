@@ -6,6 +6,7 @@
 //!   attitude convention.
 //! - [`environment`]: gravity gradient, geomagnetic field and torquers, solar pressure,
 //!   drag, engine misalignment.
+//! - [`flex`]: flexible panels and propellant slosh (modal appendages).
 //! - [`integrator`]: fixed-step RK4 and adaptive Dormand-Prince 5(4).
 //! - [`error`]: construction-time configuration errors and checks.
 //! - [`orbit`], [`ephemeris`], [`eclipse`]: two-body and Cowell orbits, burns, sun and moon,
@@ -18,6 +19,7 @@ pub mod eclipse;
 pub mod environment;
 pub mod ephemeris;
 pub mod error;
+pub mod flex;
 pub mod integrator;
 pub mod orbit;
 pub mod rng;
