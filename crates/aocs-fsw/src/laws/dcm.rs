@@ -43,23 +43,11 @@ impl DcmLaw {
 mod tests {
     use super::*;
     use crate::Matrix3;
-    use crate::attitude::Quaternion;
-    use crate::laws::error_law::fixtures::{self, TestLaw};
 
-    impl TestLaw for DcmLaw {
-        fn make(config: ErrorLawConfig) -> Result<Self, ConfigError> {
-            Self::try_new(config)
-        }
-        fn step_q(&mut self, state: &Quaternion, target: &Quaternion, rates: &RateInput) -> LawOutput {
-            self.step(&state.dcm(), &target.dcm(), rates)
-        }
-        fn step_non_finite_attitude(&mut self) -> LawOutput {
-            self.step(&Dcm::identity(), &Dcm(Matrix3::repeat(f64::INFINITY)), &RateInput::default())
-        }
-    }
-
-    #[test]
-    fn dcm_law_passes_the_shared_checks() {
-        fixtures::check_all::<DcmLaw>();
-    }
+    crate::laws::error_law::fixtures::shared_law_tests!(
+        DcmLaw,
+        make(config) { DcmLaw::try_new(config) },
+        step_q(law, state, target, rates) { law.step(&state.dcm(), &target.dcm(), rates) },
+        non_finite(law) { law.step(&Dcm::identity(), &Dcm(Matrix3::repeat(f64::INFINITY)), &RateInput::default()) }
+    );
 }

@@ -244,20 +244,67 @@ pub(crate) mod fixtures {
         Vector3::ith(i, 1.0)
     }
 
-    /// The acceptance checks every law must pass.
-    pub fn check_all<L: TestLaw>() {
-        error_has_the_sign_of_the_torque::<L>();
-        rate_is_damped::<L>();
-        reference_rate_is_removed::<L>();
-        feed_forward_cancels_a_tracked_motion::<L>();
-        saturation_keeps_the_axis::<L>();
-        non_finite_input_holds_the_last_output::<L>();
-        bad_configs_are_rejected::<L>();
+    /// Implements [`TestLaw`] for a law and generates the shared acceptance checks as
+    /// named tests in the calling test module.
+    macro_rules! shared_law_tests {
+        (
+            $law:ty,
+            make($c:ident) $make:block,
+            step_q($l:ident, $s:ident, $t:ident, $r:ident) $step:block,
+            non_finite($n:ident) $non_finite:block
+        ) => {
+            use $crate::laws::error_law::fixtures;
+            impl fixtures::TestLaw for $law {
+                fn make($c: $crate::laws::ErrorLawConfig) -> Result<Self, $crate::ConfigError> $make
+                fn step_q(
+                    &mut self,
+                    $s: &$crate::attitude::Quaternion,
+                    $t: &$crate::attitude::Quaternion,
+                    $r: &$crate::laws::RateInput,
+                ) -> $crate::laws::LawOutput {
+                    let $l = self;
+                    $step
+                }
+                fn step_non_finite_attitude(&mut self) -> $crate::laws::LawOutput {
+                    let $n = self;
+                    $non_finite
+                }
+            }
+            #[test]
+            fn torque_has_the_sign_of_a_small_error_on_each_axis() {
+                fixtures::error_has_the_sign_of_the_torque::<$law>();
+            }
+            #[test]
+            fn body_rate_is_damped_with_the_stabilising_sign() {
+                fixtures::rate_is_damped::<$law>();
+            }
+            #[test]
+            fn reference_frame_rate_is_removed_from_the_body_rate() {
+                fixtures::reference_rate_is_removed::<$law>();
+            }
+            #[test]
+            fn feed_forward_cancels_a_tracked_motion() {
+                fixtures::feed_forward_cancels_a_tracked_motion::<$law>();
+            }
+            #[test]
+            fn saturation_scales_the_whole_torque_vector() {
+                fixtures::saturation_keeps_the_axis::<$law>();
+            }
+            #[test]
+            fn non_finite_input_holds_the_last_output() {
+                fixtures::non_finite_input_holds_the_last_output::<$law>();
+            }
+            #[test]
+            fn constructor_names_the_bad_parameter() {
+                fixtures::bad_configs_are_rejected::<$law>();
+            }
+        };
     }
+    pub(crate) use shared_law_tests;
 
     /// Small positive (and negative) error on one axis: torque on that axis with the
     /// error's sign, magnitude K_i·angle, and no torque on the other axes.
-    fn error_has_the_sign_of_the_torque<L: TestLaw>() {
+    pub fn error_has_the_sign_of_the_torque<L: TestLaw>() {
         let c = config(FeedForward::None, None);
         let state = Quaternion::IDENTITY;
         for i in 0..3 {
@@ -274,7 +321,7 @@ pub(crate) mod fixtures {
     }
 
     /// Zero error and a body rate: `T = −K_d ω`.
-    fn rate_is_damped<L: TestLaw>() {
+    pub fn rate_is_damped<L: TestLaw>() {
         let c = config(FeedForward::None, None);
         let mut law = L::make(c).unwrap();
         let q = Quaternion::from_axis_angle(&Vector3::new(1.0, 1.0, 0.0), 0.5);
@@ -285,7 +332,7 @@ pub(crate) mod fixtures {
     }
 
     /// A body that co-rotates with an orbit reference frame has no relative rate.
-    fn reference_rate_is_removed<L: TestLaw>() {
+    pub fn reference_rate_is_removed<L: TestLaw>() {
         let mut law = L::make(config(FeedForward::None, None)).unwrap();
         let q = Quaternion::from_axis_angle(&Vector3::new(0.3, 1.0, -0.2), 0.4);
         let omega_ri = Vector3::new(0.0, -1.1e-3, 0.0);
@@ -296,7 +343,7 @@ pub(crate) mod fixtures {
 
     /// The body follows a target that turns and accelerates: with feed-forward the
     /// rate term is cancelled and the acceleration term is `I ω̇_com`.
-    fn feed_forward_cancels_a_tracked_motion<L: TestLaw>() {
+    pub fn feed_forward_cancels_a_tracked_motion<L: TestLaw>() {
         let q = Quaternion::from_axis_angle(&Vector3::new(-0.3, 1.0, 0.6), 0.8);
         let target = q * Quaternion::from_axis_angle(&axis(2), 0.1);
         let rate_t = Vector3::new(0.01, -0.02, 0.005);
@@ -322,7 +369,7 @@ pub(crate) mod fixtures {
     }
 
     /// A large error with a limit: scaled as a whole, inside the limits.
-    fn saturation_keeps_the_axis<L: TestLaw>() {
+    pub fn saturation_keeps_the_axis<L: TestLaw>() {
         let limit = Vector3::new(0.5, 0.4, 0.3);
         let mut law = L::make(config(FeedForward::None, Some(limit))).unwrap();
         let target = Quaternion::from_axis_angle(&Vector3::new(1.0, -2.0, 0.7), 0.3);
@@ -335,7 +382,7 @@ pub(crate) mod fixtures {
     }
 
     /// Non-finite attitude or rates hold the last output; huge finite input stays finite.
-    fn non_finite_input_holds_the_last_output<L: TestLaw>() {
+    pub fn non_finite_input_holds_the_last_output<L: TestLaw>() {
         let mut law = L::make(config(FeedForward::RateAndAcceleration, None)).unwrap();
         let target = Quaternion::from_axis_angle(&axis(0), 0.1);
         let good = law.step_q(&Quaternion::IDENTITY, &target, &RateInput::inertial(Vector3::new(0.0, 0.01, 0.0)));
@@ -355,7 +402,7 @@ pub(crate) mod fixtures {
         assert!(out.torque.iter().all(|x| x.is_finite() && x.abs() <= 1.0));
     }
 
-    fn bad_configs_are_rejected<L: TestLaw>() {
+    pub fn bad_configs_are_rejected<L: TestLaw>() {
         for (bad, name) in bad_configs() {
             assert_eq!(L::make(bad).err().map(|e| e.parameter), Some(name));
         }

@@ -66,29 +66,18 @@ impl EulerAngleLaw {
 mod tests {
     use super::*;
     use crate::laws::FeedForward;
-    use crate::laws::error_law::fixtures::{self, TestLaw};
 
-    impl TestLaw for EulerAngleLaw {
-        fn make(law: ErrorLawConfig) -> Result<Self, ConfigError> {
-            Self::try_new(EulerAngleLawConfig { law, sequence: EulerSequence::S213 })
-        }
-        fn step_q(&mut self, state: &Quaternion, target: &Quaternion, rates: &RateInput) -> LawOutput {
-            let (s, t) = (self.angles_of(state), self.angles_of(target));
-            self.step(&s, &t, rates)
-        }
-        fn step_non_finite_attitude(&mut self) -> LawOutput {
-            self.step(&EulerAngles::new(0.0, f64::NAN, 0.0), &EulerAngles::default(), &RateInput::default())
-        }
-    }
-
-    #[test]
-    fn euler_angle_law_passes_the_shared_checks() {
-        fixtures::check_all::<EulerAngleLaw>();
-    }
+    crate::laws::error_law::fixtures::shared_law_tests!(
+        EulerAngleLaw,
+        make(config) { EulerAngleLaw::try_new(EulerAngleLawConfig { law: config, sequence: EulerSequence::S213 }) },
+        step_q(law, state, target, rates) { let (s, t) = (law.angles_of(state), law.angles_of(target)); law.step(&s, &t, rates) },
+        non_finite(law) { law.step(&EulerAngles::new(0.0, f64::NAN, 0.0), &EulerAngles::default(), &RateInput::default()) }
+    );
 
     #[test]
     fn angle_errors_wrap_the_short_way() {
-        let mut law = EulerAngleLaw::make(fixtures::config(FeedForward::None, None)).unwrap();
+        let law = EulerAngleLawConfig { law: fixtures::config(FeedForward::None, None), sequence: EulerSequence::S213 };
+        let mut law = EulerAngleLaw::try_new(law).unwrap();
         let state = EulerAngles::new(0.0, 0.0, 179f64.to_radians());
         let command = EulerAngles::new(0.0, 0.0, -179f64.to_radians());
         let out = law.step(&state, &command, &RateInput::default());

@@ -58,24 +58,13 @@ impl EulerAxisLaw {
 mod tests {
     use super::*;
     use crate::attitude::Quaternion;
-    use crate::laws::error_law::fixtures::{self, TestLaw};
 
-    impl TestLaw for EulerAxisLaw {
-        fn make(config: ErrorLawConfig) -> Result<Self, ConfigError> {
-            Self::try_new(config)
-        }
-        fn step_q(&mut self, state: &Quaternion, target: &Quaternion, rates: &RateInput) -> LawOutput {
-            self.step(&state.dcm(), &target.dcm(), rates)
-        }
-        fn step_non_finite_attitude(&mut self) -> LawOutput {
-            self.step(&Dcm(Matrix3::repeat(f64::NAN)), &Dcm::identity(), &RateInput::default())
-        }
-    }
-
-    #[test]
-    fn euler_axis_law_passes_the_shared_checks() {
-        fixtures::check_all::<EulerAxisLaw>();
-    }
+    crate::laws::error_law::fixtures::shared_law_tests!(
+        EulerAxisLaw,
+        make(config) { EulerAxisLaw::try_new(config) },
+        step_q(law, state, target, rates) { law.step(&state.dcm(), &target.dcm(), rates) },
+        non_finite(law) { law.step(&Dcm(Matrix3::repeat(f64::NAN)), &Dcm::identity(), &RateInput::default()) }
+    );
 
     #[test]
     fn euler_axis_error_equals_the_quaternion_form_7_2_15() {

@@ -51,25 +51,14 @@ mod tests {
     use super::*;
     use crate::Vector3;
     use crate::attitude::propagate;
-    use crate::laws::error_law::fixtures::{self, TestLaw};
     use crate::laws::{FeedForward, LawStatus};
 
-    impl TestLaw for QuaternionLaw {
-        fn make(config: ErrorLawConfig) -> Result<Self, ConfigError> {
-            Self::try_new(config)
-        }
-        fn step_q(&mut self, state: &Quaternion, target: &Quaternion, rates: &RateInput) -> LawOutput {
-            self.step(state, target, rates)
-        }
-        fn step_non_finite_attitude(&mut self) -> LawOutput {
-            self.step(&Quaternion::new(f64::NAN, 0.0, 0.0, 1.0), &Quaternion::IDENTITY, &RateInput::default())
-        }
-    }
-
-    #[test]
-    fn quaternion_law_passes_the_shared_checks() {
-        fixtures::check_all::<QuaternionLaw>();
-    }
+    crate::laws::error_law::fixtures::shared_law_tests!(
+        QuaternionLaw,
+        make(config) { QuaternionLaw::try_new(config) },
+        step_q(law, state, target, rates) { law.step(state, target, rates) },
+        non_finite(law) { law.step(&Quaternion::new(f64::NAN, 0.0, 0.0, 1.0), &Quaternion::IDENTITY, &RateInput::default()) }
+    );
 
     #[test]
     fn zero_quaternion_is_held() {
@@ -81,7 +70,7 @@ mod tests {
     /// Closed loop on a decoupled rigid body (I ω̇ = T), a 170 deg slew; with the state
     /// quaternion's sign flipped every step the torques must be identical.
     #[test]
-    fn flipping_the_state_sign_every_step_changes_nothing() {
+    fn quaternion_law_does_not_unwind_with_the_state_sign_flipped_every_step() {
         let inertia = Vector3::new(1000.0, 500.0, 700.0);
         let target = Quaternion::from_axis_angle(&Vector3::new(1.0, 2.0, -0.5), 170f64.to_radians());
         let run = |flip: bool| {

@@ -250,10 +250,29 @@ pub(crate) mod tests {
 
     #[test]
     fn sidi_example_7_6_1_sampled_at_2_5_s_is_unacceptable() {
+        // The decelerating path misses the linear range: a limit cycle about the origin.
+        // Between 30 and 60 s the error never stays within 5 % of the command for as long
+        // as two samples (it only crosses the band), and leaves it on both sides.
         let run = simulate(example_config(0.0, 0.0), 2.5, 1, 1.0, COMMAND, 60.0);
-        let late = run.t.iter().zip(&run.e).filter(|(t, _)| (30.0..=60.0).contains(*t));
-        let worst = late.map(|(_, e)| e.abs()).fold(0.0, f64::max);
-        assert!(worst > 0.05 * COMMAND, "max |e| in 30-60 s is only {} of the command", worst / COMMAND);
+        let window: Vec<(f64, f64)> =
+            run.t.iter().copied().zip(run.e.iter().copied()).filter(|(t, _)| *t >= 30.0).collect();
+        let band = 0.05 * COMMAND;
+        let (mut longest, mut entered) = (0.0_f64, None);
+        for &(t, e) in &window {
+            match (e.abs() <= band, entered) {
+                (true, None) => entered = Some(t),
+                (false, Some(t0)) => {
+                    longest = longest.max(t - t0);
+                    entered = None;
+                }
+                _ => {}
+            }
+        }
+        if let Some(t0) = entered {
+            longest = longest.max(60.0 - t0);
+        }
+        assert!(longest < 5.0, "stayed within 5 % for {longest} s");
+        assert!(window.iter().any(|w| w.1 > band) && window.iter().any(|w| w.1 < -band));
     }
 
     /// Index of the first sample in the linear range after the slew has left it.
