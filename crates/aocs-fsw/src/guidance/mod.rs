@@ -10,6 +10,31 @@
 //!   eigen-axis slew).
 //! - [`SlewProfile`] is the rest-to-rest eigen-axis slew with rate and acceleration
 //!   limits.
+//!
+//! ```
+//! use aocs_fsw::Vector3;
+//! use aocs_fsw::attitude::Quaternion;
+//! use aocs_fsw::guidance::{Guidance, GuidanceConfig, GuidanceInput, PointingTarget};
+//! use aocs_fsw::laws::{ErrorLawConfig, FeedForward, LoopShape, PdGains, QuaternionLaw};
+//!
+//! let mut guidance = Guidance::try_new(GuidanceConfig { target: PointingTarget::Nadir })?;
+//! let input = GuidanceInput {
+//!     attitude: Quaternion::IDENTITY,
+//!     position: Vector3::new(7.0e6, 0.0, 0.0),   // [m]
+//!     velocity: Vector3::new(0.0, 7546.0, 0.0),  // [m/s]
+//!     sun: None,
+//! };
+//! let reference = guidance.step(&input, 0.1).reference;
+//! let inertia = Vector3::new(30.0, 40.0, 20.0);
+//! let gains = PdGains::design(&inertia, &LoopShape::uniform(0.2, 1.0))?;
+//! let config = ErrorLawConfig { gains, inertia, feed_forward: FeedForward::RateAndAcceleration, torque_limit: None };
+//! let mut law = QuaternionLaw::try_new(config)?;
+//! // A body already on the orbit frame and turning with it needs no torque.
+//! let body_rate = reference.rate;
+//! let out = law.step(&reference.attitude, &reference.attitude, &reference.rate_input(body_rate));
+//! assert!(out.torque.norm() < 1e-12);
+//! # Ok::<(), aocs_fsw::ConfigError>(())
+//! ```
 
 mod orbit_frame;
 mod pointing;

@@ -70,7 +70,8 @@ pub struct GuidanceInput {
     pub position: Vector3,
     /// Spacecraft velocity [m/s] (for [`PointingTarget::Nadir`]).
     pub velocity: Vector3,
-    /// Sun direction from the spacecraft when the sun is seen, `None` otherwise.
+    /// Sun direction from the spacecraft, inertial axes (any length), when the sun is
+    /// seen; `None` otherwise.
     pub sun: Option<Vector3>,
 }
 
@@ -91,6 +92,7 @@ pub enum GuidanceStatus {
 
 /// One guidance step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct GuidanceOutput {
     /// Reference attitude, rate and acceleration.
     pub reference: Reference,

@@ -13,6 +13,25 @@
 //! Which law to use: the quaternion law (Eq. 7.2.15) is the default for large angles;
 //! the Euler-angle law (Eq. 7.2.2) only for small angles away from the sequence's
 //! singularity (§7.2.5 comparison).
+//!
+//! ```
+//! use aocs_fsw::Vector3;
+//! use aocs_fsw::attitude::Quaternion;
+//! use aocs_fsw::laws::{ErrorLawConfig, FeedForward, LoopShape, PdGains, QuaternionLaw, RateInput};
+//!
+//! let inertia = Vector3::new(1000.0, 500.0, 700.0); // [kg m^2]
+//! let gains = PdGains::design(&inertia, &LoopShape::uniform(1.0, 1.0))?; // ωn = 1 rad/s, ξ = 1
+//! let mut law = QuaternionLaw::try_new(ErrorLawConfig {
+//!     gains,
+//!     inertia,
+//!     feed_forward: FeedForward::None,
+//!     torque_limit: Some(Vector3::repeat(0.5)), // [N m]
+//! })?;
+//! let target = Quaternion::from_axis_angle(&Vector3::z(), 0.1);
+//! let out = law.step(&Quaternion::IDENTITY, &target, &RateInput::inertial(Vector3::zeros()));
+//! assert!(out.torque.z > 0.0 && out.torque.z <= 0.5);
+//! # Ok::<(), aocs_fsw::ConfigError>(())
+//! ```
 
 mod dcm;
 mod error_law;

@@ -26,6 +26,7 @@ pub struct ThreeAxisTimeOptimalConfig {
 
 /// One step of the three axes.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ThreeAxisOutput {
     /// Torque command per body axis [N·m].
     pub torque: Vector3,
