@@ -257,6 +257,7 @@ mod tests {
     use super::*;
     use crate::attitude::propagate;
     use crate::guidance::SlewProfileConfig;
+    use crate::laws::RateInput;
 
     fn guidance(target: PointingTarget) -> Guidance {
         Guidance::try_new(GuidanceConfig { target }).unwrap()
@@ -396,5 +397,48 @@ mod tests {
         for (target, name) in cases {
             assert_eq!(Guidance::try_new(GuidanceConfig { target }).unwrap_err().parameter, name);
         }
+    }
+
+    /// Nadir tracking closed loop on a rigid body turning about a principal axis: the PD
+    /// law lags the orbit frame by the ramp error `ω_o K_d/K` (Sidi Eq. 7.3.9), and rate
+    /// feed-forward with K1 = K_d removes it (Eq. 7.3.10).
+    #[test]
+    fn nadir_tracking_ramp_error_eq_7_3_9_vanishes_with_rate_feed_forward() {
+        use crate::laws::{ErrorLawConfig, FeedForward, LoopShape, PdGains, QuaternionLaw};
+        let (r, n) = (7.0e6, 1.078e-3);
+        let inertia = Vector3::new(30.0, 40.0, 20.0);
+        let (wn, zeta) = (0.2, 1.0);
+        let gains = PdGains::design(&inertia, &LoopShape::uniform(wn, zeta)).unwrap();
+        let lag = |feed_forward| {
+            let mut g = guidance(PointingTarget::Nadir);
+            let mut law =
+                QuaternionLaw::try_new(ErrorLawConfig { gains, inertia, feed_forward, torque_limit: None }).unwrap();
+            let at = |t: f64| GuidanceInput {
+                position: Vector3::new((n * t).cos(), (n * t).sin(), 0.0) * r,
+                velocity: Vector3::new(-(n * t).sin(), (n * t).cos(), 0.0) * (r * n),
+                ..circular()
+            };
+            let mut q = orbit_frame(&at(0.0).position, &at(0.0).velocity).unwrap().attitude;
+            let mut w = Vector3::zeros();
+            let dt = 0.05;
+            let mut out = law.step(&q, &q, &RateInput::inertial(w));
+            for k in 0..4000 {
+                let reference = g.step(&at(k as f64 * dt), dt).reference;
+                out = law.step(&q, &reference.attitude, &reference.rate_input(w));
+                let iw = inertia.component_mul(&w);
+                let w_next = w + (out.torque - w.cross(&iw)).component_div(&inertia) * dt;
+                q = propagate(&q, &((w + w_next) * 0.5), dt);
+                w = w_next;
+            }
+            out.error_angle
+        };
+        let expected = n * 2.0 * zeta / wn;
+        let plain = lag(FeedForward::None);
+        assert!((plain - expected).abs() < 0.02 * expected, "ramp error {plain} rad, Eq. 7.3.9 gives {expected}");
+        let with_feed_forward = lag(FeedForward::Rate);
+        std::println!(
+            "ramp error {plain:.6e} rad (Eq. 7.3.9: {expected:.6e}), with feed-forward {with_feed_forward:.3e} rad"
+        );
+        assert!(with_feed_forward < 1e-3 * expected, "with feed-forward {with_feed_forward} rad");
     }
 }

@@ -184,7 +184,7 @@ mod tests {
         assert_eq!(out.status, PidStatus::Saturated);
         assert_eq!(out.output, 1.0);
         // kp e = 2 already saturates, so the integrator never started.
-        assert!(out.integral.abs() < 0.06, "integral wound up to {}", out.integral);
+        assert_eq!(out.integral, 0.0, "integral wound up");
         // Once the error reverses, the output leaves saturation at once.
         let back = pid.step(-0.1, 0.0, 0.1);
         assert!(back.output < 0.0, "{back:?}");
