@@ -22,3 +22,6 @@ pub use four_thrusters::{FourThrusterConfig, FourThrusterControl};
 pub mod pwpf;
 
 pub use pwpf::{Pwpf, PwpfConfig, PwpfOutput};
+pub mod pwm;
+
+pub use pwm::{Pwm, PwmConfig, PwmLaw, PwmPulse};
