@@ -17,6 +17,7 @@ extern crate std;
 
 pub mod actuation;
 pub mod attitude;
+pub mod bias;
 pub mod capacity;
 pub mod error;
 pub mod estimation;
@@ -24,6 +25,7 @@ pub mod events;
 pub mod fsw;
 pub mod modes;
 pub mod momentum;
+pub mod spin;
 
 pub use error::{ConfigError, Problem};
 
