@@ -8,8 +8,15 @@
 //!   drag, engine misalignment.
 //! - [`integrator`]: fixed-step RK4 and adaptive Dormand-Prince 5(4).
 //! - [`error`]: construction-time configuration errors and checks.
+//! - [`orbit`], [`ephemeris`], [`eclipse`]: two-body and Cowell orbits, burns, sun and moon,
+//!   shadow.
+//! - [`rng`]: reproducible random streams derived from (seed, stream id).
 
 pub mod dynamics;
+pub mod eclipse;
 pub mod environment;
+pub mod ephemeris;
 pub mod error;
 pub mod integrator;
+pub mod orbit;
+pub mod rng;
