@@ -6,9 +6,9 @@
 //! is `-k |B|²` times the rate component perpendicular to `B`: kinetic energy can only
 //! fall. `Ḃ` is the backward difference of successive magnetometer samples.
 
-use super::magnetic::scale_to_limit;
 use crate::Vector3;
 use crate::error::{ConfigError, positive};
+use crate::laws::scale_into_limits;
 
 /// B-dot controller configuration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,7 +68,8 @@ impl Bdot {
         self.last = match previous {
             Some(p) if dt > 0.0 => {
                 let field_rate = (field - p) / dt;
-                let (dipole, _) = scale_to_limit(&(-field_rate * self.config.gain), self.config.max_dipole);
+                let limits = Vector3::repeat(self.config.max_dipole);
+                let dipole = scale_into_limits(&(-field_rate * self.config.gain), &limits).value;
                 BdotCommand { dipole, field_rate, input_invalid: false }
             }
             _ => BdotCommand::default(),

@@ -9,6 +9,7 @@
 
 use crate::Vector3;
 use crate::error::{ConfigError, positive};
+use crate::laws::scale_into_limits;
 
 /// Torque of a dipole `dipole` [A·m²] in the field `field` [T]: `M × B` [N·m] (Eq. 7.4.1).
 pub fn dipole_torque(dipole: &Vector3, field: &Vector3) -> Vector3 {
@@ -23,14 +24,6 @@ pub fn dipole_for_torque(torque: &Vector3, field: &Vector3) -> Option<Vector3> {
     let b2 = field.norm_squared();
     let m = field.cross(torque) / b2;
     (b2 > 0.0 && m.iter().all(|x| x.is_finite())).then_some(m)
-}
-
-/// Scales the whole vector `v` so that no component exceeds `limit` in magnitude
-/// (keeps the direction, §7.4.3); returns the scaled vector and the factor in (0, 1].
-pub fn scale_to_limit(v: &Vector3, limit: f64) -> (Vector3, f64) {
-    let peak = v.amax();
-    let scale = if peak > limit { limit / peak } else { 1.0 };
-    (v * scale, scale)
 }
 
 /// Body axis that carries the wheel of the rods-plus-wheel set-up.
@@ -135,9 +128,11 @@ impl MagneticControl {
         let b2 = field.norm_squared();
         let perpendicular = field.cross(&rest) / b2;
         let dipole = perpendicular - field * (perpendicular.dot(e) / b_e);
-        let scale = [dipole.amax() / self.config.max_dipole, libm::fabs(tau) / self.config.max_wheel_torque]
-            .iter()
-            .fold(1.0_f64, |s, r| if *r > 1.0 { s.min(1.0 / r) } else { s });
+        let dipole = dipole - e * dipole.dot(e);
+        // One channel per body axis: the rods, and the wheel along `e` (§7.4.3).
+        let limits =
+            Vector3::repeat(self.config.max_dipole) + e * (self.config.max_wheel_torque - self.config.max_dipole);
+        let scale = scale_into_limits(&(dipole + e * tau), &limits).scale;
         MagneticCommand {
             dipole: dipole * scale,
             wheel_momentum_rate: -tau * scale,

@@ -6,8 +6,9 @@
 //! turns over the orbit. `k` is found by cut-and-try simulation (§7.5.3).
 
 use crate::Vector3;
-use crate::actuation::magnetic::{dipole_for_torque, dipole_torque, scale_to_limit};
+use crate::actuation::magnetic::{dipole_for_torque, dipole_torque};
 use crate::error::{ConfigError, non_negative, positive};
+use crate::laws::scale_into_limits;
 
 /// Magnetic unloading configuration.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -66,7 +67,8 @@ impl MagneticUnloading {
         let wanted = -excess * self.config.gain;
         match dipole_for_torque(&wanted, field).filter(|_| usable) {
             Some(m) => {
-                let (dipole, scale) = scale_to_limit(&m, self.config.max_dipole);
+                let scaled = scale_into_limits(&m, &Vector3::repeat(self.config.max_dipole));
+                let (dipole, scale) = (scaled.value, scaled.scale);
                 UnloadingCommand {
                     dipole,
                     torque: dipole_torque(&dipole, field),

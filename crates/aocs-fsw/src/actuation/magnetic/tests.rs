@@ -99,11 +99,3 @@ fn weak_field_switches_the_rods_off_and_bad_input_holds() {
         MagneticControlConfig { wheel_axis: WheelAxis::Y, max_dipole: -1.0, max_wheel_torque: 0.2, min_field: 1e-7 };
     assert_eq!(MagneticControl::try_new(bad).unwrap_err(), ConfigError::new("max_dipole", Problem::NotPositive));
 }
-
-#[test]
-fn scale_to_limit_keeps_the_direction() {
-    let (v, s) = scale_to_limit(&Vector3::new(300.0, -150.0, 30.0), 100.0);
-    assert_eq!(s, 1.0 / 3.0);
-    assert!((v - Vector3::new(100.0, -50.0, 10.0)).norm() < 1e-12);
-    assert_eq!(scale_to_limit(&Vector3::new(1.0, 2.0, 3.0), 100.0).1, 1.0);
-}
