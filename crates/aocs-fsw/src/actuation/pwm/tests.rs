@@ -2,6 +2,7 @@
 //! Example 9.4.3's minimum error.
 
 use super::*;
+use crate::laws::AxisGains;
 
 const J: f64 = 500.0;
 const ZETA: f64 = 0.7;
@@ -14,8 +15,7 @@ const TORQUE_LEVEL: f64 = 10.0;
 /// sample from the PWM, fired at the start of the sample. Integrated exactly
 /// (piecewise-constant acceleration). Returns θ at the last sample instant [rad].
 fn sampled_loop(wn: f64, t_sam: f64, law: PwmLaw, duration: f64) -> f64 {
-    let k = wn * wn * J;
-    let kd = 2.0 * ZETA * wn * J;
+    let AxisGains { k, kd } = AxisGains::design(J, wn, ZETA).unwrap();
     let pwm = Pwm::try_new(PwmConfig { torque_level: TORQUE_LEVEL, sample_time: t_sam, min_pulse: 0.0, law }).unwrap();
     let (mut theta, mut rate, mut previous_error) = (0.0_f64, 0.0_f64, 0.0_f64);
     let coast = |theta: &mut f64, rate: &mut f64, accel: f64, dt: f64| {
@@ -41,10 +41,11 @@ fn rel(a: f64, b: f64) -> f64 {
 
 #[test]
 fn sidi_table_9_4_1_gains() {
-    // K = ωn² J and K_d = 2 ξ ωn J (L6564) as used in the loop above.
+    // K = ωn² J and K_d = 2 ξ ωn J (L6564), the gains of the loop above.
     for (wn, k, kd) in [(0.5, 125.0, 350.0), (0.25, 31.25, 175.0)] {
-        assert_eq!(wn * wn * J, k);
-        assert!((2.0 * ZETA * wn * J - kd).abs() < 1e-12);
+        let gains = AxisGains::design(J, wn, ZETA).unwrap();
+        assert_eq!(gains.k, k);
+        assert!((gains.kd - kd).abs() < 1e-12, "{}", gains.kd);
     }
 }
 
