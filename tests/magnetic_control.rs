@@ -10,7 +10,7 @@
 
 use aocs_fsw::Vector3;
 use aocs_fsw::actuation::{
-    MAX_WHEELS, MagneticControl, MagneticControlConfig, WheelAxis, WheelDistribution, WheelSetConfig,
+    Bdot, BdotConfig, MAX_WHEELS, MagneticControl, MagneticControlConfig, WheelAxis, WheelDistribution, WheelSetConfig,
 };
 use aocs_fsw::attitude::{EulerAngles, EulerSequence, Quaternion};
 use aocs_fsw::laws::{ErrorLawConfig, FeedForward, LoopShape, PdGains, QuaternionLaw, RateInput};
@@ -217,4 +217,36 @@ fn sidi_example_7_5_1_without_unloading_the_y_momentum_grows_as_the_disturbance(
     }
     let (t, h) = log.last().unwrap();
     println!("k = 0: h_y = {:.3} N·m·s at {t:.0} s (1e-3 t = {:.3})", h.y, 1e-3 * t);
+}
+
+#[test]
+fn bdot_detumbles_in_the_orbit_field() {
+    // Example 7.4.1's spacecraft tumbling at 0.07 rad/s, 800 km at ξ_m = 40°, 20 A·m² rods.
+    let orbit = Orbit::new(800.0e3, 40f64.to_radians());
+    let inertia = Vector3::new(30.0, 40.0, 20.0);
+    let mut sc = RigidBody::try_new(RigidBodyConfig {
+        inertia: Matrix3::from_diagonal(&plant(&inertia)),
+        initial_rate: V3::new(0.05, -0.03, 0.04),
+        ..RigidBodyConfig::default()
+    })
+    .unwrap();
+    let mut bdot = Bdot::try_new(BdotConfig { gain: 5e7, max_dipole: 20.0 }).unwrap();
+    let initial = sc.body_rate().norm();
+    let energy0 = sc.kinetic_energy();
+    let dt = 0.5;
+    let steps = (3.0 * orbit.period() / dt).round() as usize;
+    let mut peak_energy = energy0;
+    for k in 0..steps {
+        let t = k as f64 * dt;
+        // The field is fixed to the orbit frame: inertial components, then body ones.
+        let field_inertial = orbit.q_ref(t).dcm().0.transpose() * orbit.field_ref(t);
+        let field = Quaternion { q: sc.quaternion() }.dcm().0 * field_inertial;
+        let cmd = bdot.step(&field, dt);
+        sc.step(dt, &[], &magnetic_torque(&plant(&cmd.dipole), &plant(&field)));
+        peak_energy = peak_energy.max(sc.kinetic_energy());
+    }
+    let last = sc.body_rate().norm();
+    println!("B-dot: |ω| {initial:.4} -> {last:.5} rad/s in 3 orbits (2 ω_o = {:.5})", 2.0 * orbit.rate);
+    assert!(last < 0.1 * initial, "{last}");
+    assert!(peak_energy <= energy0 * (1.0 + 1e-9), "B-dot never adds energy");
 }
