@@ -29,6 +29,7 @@ fn sidi_7_4_2_torque_of_100_am2_at_400_km_with_30_deg_field_angle() {
     let angle = 30.0_f64.to_radians();
     let field = Vector3::new(b * angle.cos(), b * angle.sin(), 0.0);
     let torque = dipole_torque(&Vector3::new(100.0, 0.0, 0.0), &field);
+    std::eprintln!("§7.4.2: |B| = {b:.4e} T, torque {:.4e} N·m (book 1.28e-3)", torque.norm());
     assert!((torque.norm() - 1.28e-3).abs() / 1.28e-3 < 0.01, "{}", torque.norm());
     assert!(torque.z > 0.0, "X dipole in a field with +Y component torques about +Z (M × B)");
 }

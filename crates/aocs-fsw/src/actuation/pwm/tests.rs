@@ -83,6 +83,7 @@ fn sidi_example_9_4_3_minimum_error() {
     assert!(rel(pwm.minimum_impulse(), 0.06) < 1e-12);
     let k = 500.0;
     let e_min = pwm.minimum_error(k);
+    std::eprintln!("Example 9.4.3: e_min = {:.6} deg (book 0.0275)", e_min.to_degrees());
     assert!(rel(e_min.to_degrees(), 0.0275) < 1e-3, "{}", e_min.to_degrees());
     // Below e_min no pulse; at it, exactly the minimum pulse.
     assert_eq!(pwm.step(k * e_min * (1.0 - 1e-9)).width, 0.0);

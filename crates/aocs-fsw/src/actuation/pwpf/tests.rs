@@ -51,6 +51,7 @@ fn sidi_example_9_3_1_no_firing_at_or_below_the_dead_zone() {
 #[test]
 fn sidi_example_9_3_1_minimum_pulse_and_saturation() {
     let (on, _) = measured_cycle(0.5 * (1.0 + 1e-9));
+    std::eprintln!("PWPF minimum pulse {on:.6} s (book 0.02426)");
     assert!(rel(on, 0.02426) < 1e-3, "{on}");
     let m = example_9_3_1();
     assert!((m.saturation_input() - 9.55).abs() < 1e-12);
@@ -68,6 +69,7 @@ fn sidi_example_9_3_1_minimum_pulse_and_saturation() {
 #[test]
 fn sidi_example_9_3_1_on_and_off_times_match_the_closed_form() {
     let (on, off) = measured_cycle(2.0);
+    std::eprintln!("PWPF input 2: on {on:.6} s, off {off:.6} s (0.02895, 0.1312)");
     assert!(rel(on, 0.02895) < 1e-3 && rel(off, 0.1312) < 1e-3, "{on} {off}");
     let mut input = 0.5 * (1.0 + 1e-6);
     while input < 9.55 {
