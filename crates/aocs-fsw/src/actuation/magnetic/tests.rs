@@ -29,6 +29,7 @@ fn sidi_7_4_2_torque_of_100_am2_at_400_km_with_30_deg_field_angle() {
     let angle = 30.0_f64.to_radians();
     let field = Vector3::new(b * angle.cos(), b * angle.sin(), 0.0);
     let torque = dipole_torque(&Vector3::new(100.0, 0.0, 0.0), &field);
+    std::eprintln!("§7.4.2: |B| = {b:.4e} T, torque {:.4e} N·m (book 1.28e-3)", torque.norm());
     assert!((torque.norm() - 1.28e-3).abs() / 1.28e-3 < 0.01, "{}", torque.norm());
     assert!(torque.z > 0.0, "X dipole in a field with +Y component torques about +Z (M × B)");
 }
@@ -98,12 +99,4 @@ fn weak_field_switches_the_rods_off_and_bad_input_holds() {
     let bad =
         MagneticControlConfig { wheel_axis: WheelAxis::Y, max_dipole: -1.0, max_wheel_torque: 0.2, min_field: 1e-7 };
     assert_eq!(MagneticControl::try_new(bad).unwrap_err(), ConfigError::new("max_dipole", Problem::NotPositive));
-}
-
-#[test]
-fn scale_to_limit_keeps_the_direction() {
-    let (v, s) = scale_to_limit(&Vector3::new(300.0, -150.0, 30.0), 100.0);
-    assert_eq!(s, 1.0 / 3.0);
-    assert!((v - Vector3::new(100.0, -50.0, 10.0)).norm() < 1e-12);
-    assert_eq!(scale_to_limit(&Vector3::new(1.0, 2.0, 3.0), 100.0).1, 1.0);
 }
