@@ -14,6 +14,8 @@
 
 pub mod analysis;
 pub mod filter;
+pub mod nutation_damping;
+pub mod pitch;
 pub mod roll_yaw;
 pub mod thruster_pulses;
 pub mod whecon;

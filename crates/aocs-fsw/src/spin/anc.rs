@@ -4,6 +4,7 @@
 //! against the filtered nutation rate, `T_c = −F Δ sign(ω_nut)`.
 
 use crate::Vector3;
+use crate::bias::filter::BandPassFilter;
 use crate::error::{ConfigError, Problem, positive};
 
 /// Body nutation frequency of a spinner, `ω_nut = ω_z √((1 − I_z/I_x)(1 − I_z/I_y))`
@@ -47,41 +48,6 @@ pub struct AncConfig {
     pub axes: AncAxes,
 }
 
-/// Tustin-discretised band-pass `BP(s) = (ω₁+ω₂) s/((s+ω₁)(s+ω₂))` (unit gain at √(ω₁ω₂)).
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct BandPass {
-    b0: f64,
-    a1: f64,
-    a2: f64,
-    x: [f64; 2],
-    y: [f64; 2],
-}
-
-impl BandPass {
-    fn new(low: f64, high: f64, dt: f64) -> Self {
-        let k = 2.0 / dt;
-        let (sum, prod) = (low + high, low * high);
-        let a0 = k * k + sum * k + prod;
-        Self {
-            b0: sum * k / a0,
-            a1: (2.0 * prod - 2.0 * k * k) / a0,
-            a2: (k * k - sum * k + prod) / a0,
-            x: [0.0; 2],
-            y: [0.0; 2],
-        }
-    }
-
-    /// `y_k = b0 (x_k − x_{k−2}) − a1 y_{k−1} − a2 y_{k−2}`.
-    fn step(&mut self, u: f64) -> f64 {
-        let [x1, x2] = self.x;
-        let [y1, y2] = self.y;
-        let y = self.b0 * (u - x2) - self.a1 * y1 - self.a2 * y2;
-        self.x = [u, x1];
-        self.y = [y, y1];
-        y
-    }
-}
-
 /// Relay with hysteresis: output −1, 0 or +1 (the sign of the firing torque).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Relay {
@@ -117,7 +83,7 @@ pub struct AncCommand {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Anc {
     config: AncConfig,
-    filters: [BandPass; 2],
+    filters: [BandPassFilter; 2],
     relays: [Relay; 2],
 }
 
@@ -127,22 +93,13 @@ impl Anc {
     /// # Errors
     /// The offending parameter.
     pub fn try_new(config: AncConfig) -> Result<Self, ConfigError> {
-        let low = positive("band_low", config.band_low)?;
-        let high = positive("band_high", config.band_high)?;
-        let dt = positive("sample_time", config.sample_time)?;
-        if high <= low {
-            return Err(ConfigError::new("band_high", Problem::Inconsistent));
-        }
-        if high * dt >= core::f64::consts::PI {
-            return Err(ConfigError::new("sample_time", Problem::OutOfRange));
-        }
+        let filter = BandPassFilter::try_new(config.band_low, config.band_high, config.sample_time)?;
         positive("torque", config.torque)?;
         let on = positive("on_threshold", config.on_threshold)?;
         let off = crate::error::non_negative("off_threshold", config.off_threshold)?;
         if off >= on {
             return Err(ConfigError::new("off_threshold", Problem::Inconsistent));
         }
-        let filter = BandPass::new(low, high, dt);
         let relay = Relay { on, off, state: 0.0 };
         Ok(Self { config, filters: [filter; 2], relays: [relay; 2] })
     }
