@@ -257,6 +257,26 @@ mod tests {
     }
 
     #[test]
+    fn sidi_section_8_4_whecon_through_magnetic_torquers_keeps_mx_over_mz_at_a_psi() {
+        use crate::Vector3;
+        use crate::actuation::magnetic::{MagneticControl, MagneticControlConfig, WheelAxis};
+        let g = example_8_3_2();
+        let mut w = Whecon::try_new(WheconConfig { gains: g, filter_corner: 0.2 }).unwrap();
+        let t = w.step(0.05f64.to_radians(), 0.5);
+        let mut m = MagneticControl::try_new(MagneticControlConfig {
+            wheel_axis: WheelAxis::Y,
+            max_dipole: 500.0,
+            max_wheel_torque: 0.1,
+            min_field: 1e-9,
+        })
+        .unwrap();
+        // GEO field mostly along −Y_B (about −94 nT, §8.4 case 1), with off-axis parts.
+        let cmd = m.step(&Vector3::new(t.torque_x, 0.0, t.torque_z), &Vector3::new(10e-9, -94e-9, 20e-9));
+        assert!((cmd.dipole.x / cmd.dipole.z - g.a_psi).abs() < 1e-12);
+        assert!((cmd.dipole.z + t.torque_x / -94e-9).abs() < 1e-9 * cmd.dipole.z.abs());
+    }
+
+    #[test]
     fn controller_realises_the_filtered_law_and_the_yaw_coupling() {
         let g = example_8_3_2();
         let mut w = Whecon::try_new(WheconConfig { gains: g, filter_corner: 0.2 }).unwrap();
