@@ -17,5 +17,7 @@ pub mod filter;
 pub mod nutation_damping;
 pub mod pitch;
 pub mod roll_yaw;
+pub mod solar_sailing;
 pub mod thruster_pulses;
+pub mod v_wheels;
 pub mod whecon;
