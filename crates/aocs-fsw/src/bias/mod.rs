@@ -15,6 +15,7 @@
 pub mod analysis;
 pub mod filter;
 pub mod nutation_damping;
+pub mod nutation_fit;
 pub mod pitch;
 pub mod roll_yaw;
 pub mod solar_sailing;

@@ -249,6 +249,33 @@ mod tests {
     }
 
     #[test]
+    fn sidi_table_8_3_1_all_cases_damping_and_noise_gains() {
+        // (k_xd, book ξ₂, book T_cx/N, tolerance on ξ₂, tolerance on the gain); the
+        // book prints one or two significant figures.
+        for (kxd, xi2, gain, xi_tol, gain_tol) in
+            [(42.8, 0.52, 2.09, 0.01, 0.02), (4.28, 0.08, 0.19, 0.005, 0.03), (0.428, 0.00425, 0.019, 5e-5, 0.03)]
+        {
+            let xi = nutation_damping_any(kxd);
+            assert!((xi - xi2).abs() < xi_tol, "k_xd {kxd}: xi2 {xi}");
+            let g = noise_gain(kxd);
+            assert!(((g - gain) / gain).abs() < gain_tol, "k_xd {kxd}: gain {g}");
+        }
+        assert!(((noise_gain(0.214) - 0.0096) / 0.0096).abs() < 0.01);
+    }
+
+    /// Damping of the lightly damped complex pair above 0.01 rad/s (the nutation mode,
+    /// which the LP filter moves up to 0.065 rad/s in case 1).
+    fn nutation_damping_any(kxd: f64) -> f64 {
+        let (m, _, _) = closed_loop(kxd);
+        let modulus = |l: &nalgebra::Complex<f64>| l.re.hypot(l.im);
+        m.complex_eigenvalues()
+            .iter()
+            .filter(|l| l.im > 1e-9 && modulus(l) > 0.01)
+            .map(|l| -l.re / modulus(l))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    #[test]
     fn sidi_table_8_3_1_case_1_noise_gains() {
         let tcx = noise_gain(42.8);
         assert!(((tcx - 2.09) / 2.09).abs() < 0.02, "Tcx/N = {tcx}");

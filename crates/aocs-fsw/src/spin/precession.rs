@@ -107,9 +107,14 @@ pub struct Kick {
     pub time: f64,
     /// Spin phase ψ at the kick, wrapped to (−π, π] [rad].
     pub spin_phase: f64,
-    /// Torque impulse in the local tangent basis (ê_θ, ê_φ) at the kick [N·m·s].
+    /// Torque impulse in the tangent basis (ê_θ, ê_φ) [N·m·s]: for scheme A the basis at
+    /// the spin axis of this kick; for scheme B the basis at the pair's first kick (the
+    /// basis at the second kick is turned by Δφ cos θ₀ about Z', which would leave a
+    /// nutation of that relative size).
     pub impulse: [f64; 2],
-    /// The same impulse in body (X', Y') components at the kick [N·m·s].
+    /// The same impulse in body (X', Y') components at the nominal spin phase
+    /// [`spin_phase`](Self::spin_phase) [N·m·s]; at run time map [`impulse`](Self::impulse)
+    /// with the attitude estimate instead, the nominal phase drifts by ∫φ̇ cos θ dt.
     pub body_impulse: [f64; 2],
     /// On-time of each jet, centred on the kick epoch [s].
     pub on_times: [f64; MAX_JETS],
