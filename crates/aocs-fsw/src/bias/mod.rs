@@ -14,6 +14,11 @@
 
 pub mod analysis;
 pub mod filter;
+pub mod nutation_damping;
+pub mod nutation_fit;
+pub mod pitch;
 pub mod roll_yaw;
+pub mod solar_sailing;
 pub mod thruster_pulses;
+pub mod v_wheels;
 pub mod whecon;
