@@ -1,0 +1,211 @@
+//! The scenario in SI units: the only place degrees, rpm and arcseconds are converted.
+
+use super::Scenario;
+use super::consistency::steps_per_period;
+use super::edge::{CommandKind, FaultKind, Pass, SensorKind};
+
+/// Degrees to radians.
+pub fn deg(v: f64) -> f64 {
+    v.to_radians()
+}
+
+/// Revolutions per minute to rad/s.
+pub fn rpm(v: f64) -> f64 {
+    v * core::f64::consts::TAU / 60.0
+}
+
+/// rad/s to revolutions per minute (for the summary's rpm keys).
+pub fn to_rpm(v: f64) -> f64 {
+    v * 60.0 / core::f64::consts::TAU
+}
+
+/// Arcseconds to radians.
+pub fn arcsec(v: f64) -> f64 {
+    (v / 3600.0).to_radians()
+}
+
+/// Fixed rates of a run, in dynamics steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rates {
+    /// Dynamics step [s].
+    pub dt: f64,
+    /// Number of dynamics steps in the run.
+    pub steps: u64,
+    /// Dynamics steps per FSW cycle.
+    pub fsw_divider: u64,
+    /// Dynamics steps per log sample.
+    pub log_divider: u64,
+}
+
+/// Run-time overrides from the command line.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Overrides {
+    /// Run the `[ci]` variant.
+    pub ci: bool,
+    /// Duration override [s].
+    pub duration: Option<f64>,
+    /// Seed override.
+    pub seed: Option<u64>,
+}
+
+/// Runner-side telecommand, SI.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Command {
+    /// Request a mode by name.
+    SetMode(String),
+    /// Slew to roll, pitch, yaw relative to the reference frame [rad].
+    Slew([f64; 3]),
+    /// Start a momentum dump.
+    DumpMomentum,
+}
+
+/// A telecommand at a time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimedCommand {
+    /// Send time [s].
+    pub time: f64,
+    /// The command.
+    pub command: Command,
+}
+
+/// A plant fault, SI.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Fault {
+    /// Wheel `index` gives no torque.
+    WheelFailure(usize),
+    /// Wheel `index` is stuck at its speed.
+    WheelStuck(usize),
+    /// A bias step on a sensor [rad/s for the gyro, rad otherwise].
+    SensorBiasJump(SensorKind, [f64; 3]),
+    /// The sensor gives no valid output.
+    SensorDropout(SensorKind),
+    /// Thruster `index` fires continuously.
+    ThrusterStuckOn(usize),
+    /// Thruster `index` does not fire.
+    ThrusterStuckOff(usize),
+}
+
+/// A fault over a time window.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimedFault {
+    /// Start [s].
+    pub start: f64,
+    /// End [s] (infinite for permanent faults).
+    pub end: f64,
+    /// The fault.
+    pub fault: Fault,
+}
+
+/// Pass criteria, SI.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Criteria {
+    /// Required final mode.
+    pub final_mode: Option<String>,
+    /// Largest attitude error on any axis [rad] after `pointing_after` [s].
+    pub max_pointing_error: Option<f64>,
+    /// Start of the pointing window [s].
+    pub pointing_after: f64,
+    /// Largest final body rate magnitude [rad/s].
+    pub max_final_rate: Option<f64>,
+    /// Largest wheel speed [rad/s].
+    pub max_wheel_speed: Option<f64>,
+    /// Largest total thruster on-time [s].
+    pub max_thruster_on_time: Option<f64>,
+}
+
+impl From<&Pass> for Criteria {
+    fn from(p: &Pass) -> Self {
+        Self {
+            final_mode: p.final_mode.clone(),
+            max_pointing_error: p.max_pointing_error_deg.map(deg),
+            pointing_after: p.pointing_after_s,
+            max_final_rate: p.max_final_rate_deg_s.map(deg),
+            max_wheel_speed: p.max_wheel_speed_rpm.map(rpm),
+            max_thruster_on_time: p.max_thruster_on_time_s,
+        }
+    }
+}
+
+impl Scenario {
+    /// Simulated duration after overrides [s].
+    pub fn duration(&self, o: &Overrides) -> f64 {
+        match (o.duration, &self.edge.ci) {
+            (Some(d), _) => d,
+            (None, Some(ci)) if o.ci => ci.duration_s,
+            _ => self.edge.sim.duration_s,
+        }
+    }
+
+    /// The seed after overrides.
+    pub fn seed(&self, o: &Overrides) -> u64 {
+        o.seed.unwrap_or(self.edge.sim.seed)
+    }
+
+    /// Fixed rates of the run.
+    pub fn rates(&self, o: &Overrides) -> Rates {
+        let sim = &self.edge.sim;
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let steps = (self.duration(o) / sim.dt_s).round().max(0.0) as u64;
+        Rates {
+            dt: sim.dt_s,
+            steps,
+            fsw_divider: steps_per_period(sim.dt_s, sim.fsw_rate_hz).unwrap_or(1),
+            log_divider: steps_per_period(sim.dt_s, sim.log_rate_hz).unwrap_or(1),
+        }
+    }
+
+    /// The pass criteria that apply (`[ci.pass]` with `--ci`).
+    pub fn criteria(&self, o: &Overrides) -> Criteria {
+        match &self.edge.ci {
+            Some(ci) if o.ci => Criteria::from(&ci.pass),
+            _ => Criteria::from(&self.edge.pass),
+        }
+    }
+
+    /// The timeline in time order, SI.
+    pub fn timeline(&self) -> Vec<TimedCommand> {
+        let mut out: Vec<TimedCommand> = self
+            .edge
+            .timeline
+            .iter()
+            .map(|e| TimedCommand {
+                time: e.time_s,
+                command: match e.command {
+                    CommandKind::SetMode => Command::SetMode(e.mode.clone().unwrap_or_default()),
+                    CommandKind::Slew => Command::Slew(e.target_euler_deg.unwrap_or_default().map(deg)),
+                    CommandKind::DumpMomentum => Command::DumpMomentum,
+                },
+            })
+            .collect();
+        out.sort_by(|a, b| a.time.total_cmp(&b.time));
+        out
+    }
+
+    /// The faults in time order, SI.
+    pub fn faults(&self) -> Vec<TimedFault> {
+        let mut out: Vec<TimedFault> = self
+            .edge
+            .faults
+            .iter()
+            .map(|f| {
+                let index = f.index.unwrap_or(0);
+                let sensor = f.sensor.unwrap_or(SensorKind::Gyro);
+                let bias = f.bias.unwrap_or_default().map(deg);
+                TimedFault {
+                    start: f.time_s,
+                    end: f.duration_s.map_or(f64::INFINITY, |d| f.time_s + d),
+                    fault: match f.kind {
+                        FaultKind::WheelFailure => Fault::WheelFailure(index),
+                        FaultKind::WheelStuck => Fault::WheelStuck(index),
+                        FaultKind::SensorBiasJump => Fault::SensorBiasJump(sensor, bias),
+                        FaultKind::SensorDropout => Fault::SensorDropout(sensor),
+                        FaultKind::ThrusterStuckOn => Fault::ThrusterStuckOn(index),
+                        FaultKind::ThrusterStuckOff => Fault::ThrusterStuckOff(index),
+                    },
+                }
+            })
+            .collect();
+        out.sort_by(|a, b| a.start.total_cmp(&b.start));
+        out
+    }
+}

@@ -1,0 +1,201 @@
+//! Scenario schema: the key reference covers exactly what the parser accepts, defaults
+//! agree, and errors name file:line:col and the dotted key.
+
+use aocs::scenario::keys::{KEYS, Presence, reference};
+use aocs::scenario::{self, KeyPath};
+
+/// A valid scenario with one element in every array of tables and every optional table
+/// present but empty, so every default applies.
+const MINIMAL: &str = r#"
+schema_version = 1
+name = "minimal"
+
+[sim]
+duration_s = 10.0
+
+[spacecraft]
+mass_kg = 100.0
+inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 12.0, 0.0], [0.0, 0.0, 8.0]]
+
+[[spacecraft.wheels]]
+axis = [1.0, 0.0, 0.0]
+inertia_kg_m2 = 0.01
+max_torque_nm = 0.1
+max_speed_rpm = 6000.0
+
+[[spacecraft.thrusters]]
+position_m = [0.0, 1.0, 0.0]
+direction = [1.0, 0.0, 0.0]
+force_n = 1.0
+
+[[spacecraft.torquers]]
+axis = [0.0, 0.0, 1.0]
+max_dipole_am2 = 10.0
+
+[spacecraft.sensors.gyro]
+[spacecraft.sensors.star_tracker]
+[spacecraft.sensors.sun_sensor]
+[spacecraft.sensors.earth_sensor]
+[spacecraft.sensors.magnetometer]
+
+[[timeline]]
+time_s = 1.0
+command = "dump_momentum"
+
+[[faults]]
+time_s = 2.0
+kind = "wheel_failure"
+index = 0
+
+[ci]
+duration_s = 5.0
+"#;
+
+fn err(text: &str) -> String {
+    scenario::parse("x.toml", text).map(|_| ()).expect_err("must be rejected").to_string()
+}
+
+#[test]
+fn minimal_scenario_parses() {
+    let s = scenario::parse("minimal.toml", MINIMAL).unwrap();
+    assert_eq!(s.edge.spacecraft.wheels.len(), 1);
+    assert_eq!(s.text, MINIMAL);
+}
+
+/// Navigates (creating empty tables and one-element arrays) to the table at `pattern`.
+fn table_at<'a>(root: &'a mut toml::Table, pattern: &str) -> &'a mut toml::Table {
+    let mut t = root;
+    for part in pattern.split('.') {
+        let (name, array) = part.strip_suffix("[]").map_or((part, false), |n| (n, true));
+        let entry = t.entry(name.to_owned()).or_insert_with(|| {
+            if array {
+                toml::Value::Array(vec![toml::Value::Table(toml::Table::new())])
+            } else {
+                toml::Value::Table(toml::Table::new())
+            }
+        });
+        t = match entry {
+            toml::Value::Array(a) => a[0].as_table_mut().unwrap(),
+            toml::Value::Table(tt) => tt,
+            _ => unreachable!(),
+        };
+    }
+    t
+}
+
+/// The fields serde accepts in a table: the "expected one of" list of the error an
+/// unknown key provokes.
+fn accepted_fields(pattern: &str) -> Vec<String> {
+    let mut doc: toml::Table = toml::from_str(MINIMAL).unwrap();
+    let target = if pattern.is_empty() { &mut doc } else { table_at(&mut doc, pattern) };
+    target.insert("zz_probe".into(), toml::Value::Integer(0));
+    let message = err(&toml::to_string(&doc).unwrap());
+    assert!(message.contains("zz_probe is not a known key"), "{pattern}: {message}");
+    let expected = message.split("(expected ").nth(1).unwrap().trim_end_matches(')');
+    expected.replace("one of ", "").replace(" or ", ", ").split(", ").map(|s| s.trim().to_owned()).collect()
+}
+
+#[test]
+fn key_reference_covers_exactly_the_keys_the_parser_accepts() {
+    let tables: Vec<&str> =
+        std::iter::once("").chain(KEYS.iter().filter(|k| k.kind.contains("table")).map(|k| k.path)).collect();
+    for table in tables {
+        let prefix = if table.is_empty() { String::new() } else { format!("{}.", table.replace("[]", "")) };
+        let prefix = if KEYS.iter().any(|k| k.path == table && k.kind == "array of tables") {
+            format!("{table}[].")
+        } else {
+            prefix
+        };
+        let mut documented: Vec<String> = KEYS
+            .iter()
+            .filter_map(|k| k.path.strip_prefix(prefix.as_str()))
+            .filter(|rest| !rest.contains('.') && !rest.contains("[]."))
+            .map(|rest| rest.trim_end_matches("[]").to_owned())
+            .collect();
+        documented.sort();
+        documented.dedup();
+        let mut accepted = accepted_fields(table);
+        accepted.sort();
+        assert_eq!(accepted, documented, "table `{table}`");
+    }
+}
+
+fn value_at<'a>(v: &'a toml::Value, pattern: &str) -> Option<&'a toml::Value> {
+    pattern.split('.').try_fold(v, |v, part| {
+        let (name, array) = part.strip_suffix("[]").map_or((part, false), |n| (n, true));
+        let inner = v.get(name)?;
+        if array { inner.get(0) } else { Some(inner) }
+    })
+}
+
+#[test]
+fn documented_defaults_are_the_parser_defaults() {
+    let s = scenario::parse("minimal.toml", MINIMAL).unwrap();
+    let parsed = toml::Value::try_from(&s.edge).unwrap();
+    let mut checked = 0;
+    for k in KEYS {
+        let Presence::Value(default) = k.default else { continue };
+        if k.kind.contains("table") {
+            continue;
+        }
+        let expected: toml::Value = toml::from_str::<toml::Table>(&format!("v = {default}")).unwrap()["v"].clone();
+        let got = value_at(&parsed, k.path).unwrap_or_else(|| panic!("{} missing after parse", k.path));
+        assert_eq!(got, &expected, "default of {}", k.path);
+        checked += 1;
+    }
+    assert!(checked > 30, "only {checked} defaults checked");
+}
+
+#[test]
+fn schema_reference_lists_every_key_with_unit() {
+    let text = reference();
+    for k in KEYS {
+        assert!(text.contains(&format!("| `{}` | {} | {} |", k.path, k.kind, k.unit)), "{}", k.path);
+    }
+}
+
+#[test]
+fn out_of_range_names_line_column_and_key() {
+    let text = MINIMAL.replace("max_torque_nm = 0.1", "max_torque_nm = -0.1");
+    let line = text.lines().position(|l| l.contains("-0.1")).unwrap() + 1;
+    assert_eq!(err(&text), format!("x.toml:{line}:17: spacecraft.wheels[0].max_torque_nm must be > 0, got -0.1"));
+}
+
+#[test]
+fn unknown_key_is_named_with_its_line() {
+    let text = MINIMAL.replace("force_n = 1.0", "force_n = 1.0\nforce_lbf = 2.0");
+    let line = text.lines().position(|l| l.contains("force_lbf")).unwrap() + 1;
+    let e = err(&text);
+    assert!(e.starts_with(&format!("x.toml:{line}:1: spacecraft.thrusters[0].force_lbf is not a known key")), "{e}");
+}
+
+#[test]
+fn wrong_type_and_missing_key_are_named() {
+    let e = err(&MINIMAL.replace("mass_kg = 100.0", "mass_kg = \"heavy\""));
+    assert!(e.contains(": spacecraft.mass_kg invalid type"), "{e}");
+    let e = err(&MINIMAL.replace("mass_kg = 100.0", ""));
+    assert!(e.contains(" spacecraft.mass_kg is required"), "{e}");
+}
+
+#[test]
+fn other_schema_version_gets_a_clear_error() {
+    let e = err(&MINIMAL.replace("schema_version = 1", "schema_version = 2\nnew_key = 1"));
+    assert_eq!(e, "x.toml:2:18: schema_version is 2, but this build reads schema version 1 only");
+}
+
+#[test]
+fn inconsistent_set_ups_are_rejected() {
+    let not_pd = MINIMAL.replace("[0.0, 0.0, 8.0]]", "[0.0, 0.0, -8.0]]");
+    assert!(err(&not_pd).contains("spacecraft.inertia_kg_m2 must be positive definite"));
+    let late = MINIMAL.replace("time_s = 1.0", "time_s = 11.0");
+    assert!(err(&late).contains("timeline[0].time_s must be within sim.duration_s = 10"));
+    let rate = MINIMAL.replace("duration_s = 10.0\n", "duration_s = 10.0\nfsw_rate_hz = 3.0\n");
+    assert!(err(&rate).contains("sim.fsw_rate_hz must have a period that is a whole number"));
+}
+
+#[test]
+fn key_paths_point_where_the_message_says() {
+    let s = scenario::SpanIndex::parse(MINIMAL).unwrap();
+    let span = s.span_of(&KeyPath::parse("spacecraft.torquers[0].max_dipole_am2"));
+    assert_eq!(&MINIMAL[span], "10.0");
+}
