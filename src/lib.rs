@@ -8,3 +8,4 @@ pub use aocs_fsw as fsw;
 pub use aocs_plant as plant;
 
 pub mod scenario;
+pub mod telemetry;
