@@ -7,5 +7,7 @@
 pub use aocs_fsw as fsw;
 pub use aocs_plant as plant;
 
+pub mod record;
 pub mod scenario;
+pub mod summary;
 pub mod telemetry;

@@ -432,6 +432,9 @@ pub struct Pass {
     /// Start of the pointing window [s].
     #[serde(default)]
     pub pointing_after_s: f64,
+    /// Time after each mode entry left out of that mode's error statistics [s].
+    #[serde(default)]
+    pub settle_s: f64,
     /// Largest allowed body rate magnitude at the end [deg/s].
     #[serde(default)]
     pub max_final_rate_deg_s: Option<f64>,

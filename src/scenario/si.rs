@@ -105,6 +105,8 @@ pub struct Criteria {
     pub max_pointing_error: Option<f64>,
     /// Start of the pointing window [s].
     pub pointing_after: f64,
+    /// Time after each mode entry left out of that mode's statistics [s].
+    pub settle: f64,
     /// Largest final body rate magnitude [rad/s].
     pub max_final_rate: Option<f64>,
     /// Largest wheel speed [rad/s].
@@ -119,6 +121,7 @@ impl From<&Pass> for Criteria {
             final_mode: p.final_mode.clone(),
             max_pointing_error: p.max_pointing_error_deg.map(deg),
             pointing_after: p.pointing_after_s,
+            settle: p.settle_s,
             max_final_rate: p.max_final_rate_deg_s.map(deg),
             max_wheel_speed: p.max_wheel_speed_rpm.map(rpm),
             max_thruster_on_time: p.max_thruster_on_time_s,

@@ -1,0 +1,219 @@
+//! Statistics of a run, gathered sample by sample for the summary.
+//!
+//! The runner feeds a [`Sample`] at every flight-software cycle, and reports mode
+//! transitions, faults and thruster firings as they happen; [`Record`] keeps only what
+//! the summary needs (peaks, finals, totals), so memory does not grow with the run.
+
+use std::collections::BTreeMap;
+
+/// Standard gravity, for propellant from specific impulse [m/s²].
+pub const G0_M_S2: f64 = 9.806_65;
+
+/// The state of the spacecraft at one flight-software cycle, SI.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample<'a> {
+    /// Simulation time [s].
+    pub time: f64,
+    /// Flight-software mode name.
+    pub mode: &'a str,
+    /// Attitude error roll, pitch, yaw [rad].
+    pub attitude_error: [f64; 3],
+    /// Body rate magnitude [rad/s].
+    pub rate: f64,
+    /// Wheel speeds [rad/s].
+    pub wheel_speed: &'a [f64],
+    /// Wheel angular momenta [N·m·s].
+    pub wheel_momentum: &'a [f64],
+}
+
+/// A mode transition.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transition {
+    /// When [s].
+    pub time: f64,
+    /// Mode left.
+    pub from: String,
+    /// Mode entered.
+    pub to: String,
+    /// Why.
+    pub reason: String,
+}
+
+/// A fault raised by the flight software or injected into the plant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FaultRecord {
+    /// When [s].
+    pub time: f64,
+    /// Which fault.
+    pub name: String,
+    /// `detected` (raised by the flight software) or `injected` (from `[faults]`).
+    pub origin: String,
+    /// Why.
+    pub reason: String,
+}
+
+/// Error statistics of one mode.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ModeStats {
+    /// Time spent in the mode [s].
+    pub time: f64,
+    /// Largest absolute error per axis after settling [rad] (None before any sample).
+    pub peak_error: Option<[f64; 3]>,
+    /// Last error per axis in the mode [rad].
+    pub final_error: Option<[f64; 3]>,
+}
+
+/// Thruster totals.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ThrusterStats {
+    /// Accumulated on-time [s].
+    pub on_time: f64,
+    /// Propellant used [kg].
+    pub propellant: f64,
+}
+
+/// Everything the summary reports, gathered during the run.
+#[derive(Debug, Clone, Default)]
+pub struct Record {
+    settle: f64,
+    pointing_after: f64,
+    last_time: Option<f64>,
+    mode_entered: f64,
+    /// Current (last sampled) mode.
+    pub mode: String,
+    /// Statistics per mode.
+    pub modes: BTreeMap<String, ModeStats>,
+    /// Mode transitions in order.
+    pub transitions: Vec<Transition>,
+    /// Faults in order.
+    pub faults: Vec<FaultRecord>,
+    /// Largest absolute error per axis from `pointing_after` on [rad].
+    pub peak_pointing_error: Option<[f64; 3]>,
+    /// Last attitude error [rad].
+    pub final_error: [f64; 3],
+    /// Last body rate magnitude [rad/s].
+    pub final_rate: f64,
+    /// Largest absolute speed per wheel [rad/s].
+    pub peak_wheel_speed: Vec<f64>,
+    /// Largest absolute momentum per wheel [N·m·s].
+    pub peak_wheel_momentum: Vec<f64>,
+    /// Totals per thruster.
+    pub thrusters: Vec<ThrusterStats>,
+    /// Telecommands sent.
+    pub telecommands: u64,
+    /// Simulation time reached [s].
+    pub time: f64,
+}
+
+fn peak(acc: Option<[f64; 3]>, e: [f64; 3]) -> [f64; 3] {
+    let a = acc.unwrap_or([0.0; 3]);
+    [a[0].max(e[0].abs()), a[1].max(e[1].abs()), a[2].max(e[2].abs())]
+}
+
+fn grow_max(acc: &mut Vec<f64>, values: &[f64]) {
+    if acc.len() < values.len() {
+        acc.resize(values.len(), 0.0);
+    }
+    for (a, v) in acc.iter_mut().zip(values) {
+        *a = a.max(v.abs());
+    }
+}
+
+impl Record {
+    /// An empty record; `settle` [s] is left out of each mode's statistics after entry
+    /// and the pointing peak counts from `pointing_after` [s].
+    pub fn new(settle: f64, pointing_after: f64, thrusters: usize) -> Self {
+        Self { settle, pointing_after, thrusters: vec![ThrusterStats::default(); thrusters], ..Self::default() }
+    }
+
+    /// Adds one flight-software cycle.
+    pub fn sample(&mut self, s: &Sample<'_>) {
+        if self.mode != s.mode {
+            self.mode = s.mode.to_owned();
+            self.mode_entered = s.time;
+        }
+        let dt = self.last_time.map_or(0.0, |t| s.time - t);
+        self.last_time = Some(s.time);
+        self.time = s.time;
+        let settled = s.time - self.mode_entered >= self.settle;
+        let stats = self.modes.entry(s.mode.to_owned()).or_default();
+        stats.time += dt;
+        if settled {
+            stats.peak_error = Some(peak(stats.peak_error, s.attitude_error));
+            stats.final_error = Some(s.attitude_error);
+        }
+        if s.time >= self.pointing_after {
+            self.peak_pointing_error = Some(peak(self.peak_pointing_error, s.attitude_error));
+        }
+        self.final_error = s.attitude_error;
+        self.final_rate = s.rate;
+        grow_max(&mut self.peak_wheel_speed, s.wheel_speed);
+        grow_max(&mut self.peak_wheel_momentum, s.wheel_momentum);
+    }
+
+    /// Adds `on_time` [s] of firing of thruster `index` with `force` [N] and `isp` [s].
+    pub fn thruster_firing(&mut self, index: usize, on_time: f64, force: f64, isp: f64) {
+        if let Some(t) = self.thrusters.get_mut(index) {
+            t.on_time += on_time;
+            t.propellant += force * on_time / (isp * G0_M_S2);
+        }
+    }
+
+    /// Records a mode transition.
+    pub fn transition(&mut self, t: Transition) {
+        self.transitions.push(t);
+    }
+
+    /// Records a fault.
+    pub fn fault(&mut self, f: FaultRecord) {
+        self.faults.push(f);
+    }
+
+    /// Total thruster on-time [s].
+    pub fn total_on_time(&self) -> f64 {
+        self.thrusters.iter().map(|t| t.on_time).sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn feed(r: &mut Record, time: f64, mode: &str, err_deg: f64) {
+        let e = err_deg.to_radians();
+        r.sample(&Sample {
+            time,
+            mode,
+            attitude_error: [e, -2.0 * e, 0.0],
+            rate: 0.0,
+            wheel_speed: &[1.0, -3.0],
+            wheel_momentum: &[0.1, -0.3],
+        });
+    }
+
+    #[test]
+    fn mode_time_and_settled_peaks() {
+        let mut r = Record::new(10.0, 0.0, 0);
+        for i in 0..=100 {
+            let t = f64::from(i);
+            let (mode, err) = if i < 50 { ("acquire", 5.0) } else { ("normal", if i < 55 { 3.0 } else { 0.1 }) };
+            feed(&mut r, t, mode, err);
+        }
+        assert!((r.modes["acquire"].time - 49.0).abs() < 1e-12);
+        assert!((r.modes["normal"].time - 51.0).abs() < 1e-12);
+        // The 3 deg transient at entry falls in the 10 s settling window.
+        let peak = r.modes["normal"].peak_error.unwrap();
+        assert!((peak[1].to_degrees() - 0.2).abs() < 1e-9);
+        assert!((r.peak_pointing_error.unwrap()[1].to_degrees() - 10.0).abs() < 1e-9);
+        assert_eq!(r.peak_wheel_speed, vec![1.0, 3.0]);
+    }
+
+    #[test]
+    fn propellant_from_specific_impulse() {
+        let mut r = Record::new(0.0, 0.0, 2);
+        r.thruster_firing(1, 10.0, 10.0, 200.0);
+        // m = F t / (Isp g0) = 100 / 1961.33
+        assert!((r.thrusters[1].propellant - 100.0 / (200.0 * G0_M_S2)).abs() < 1e-15);
+        assert_eq!(r.total_on_time(), 10.0);
+    }
+}
