@@ -1,5 +1,8 @@
 //! The `aocs` command-line tool.
 
-fn main() {
-    println!("aocs {}", env!("CARGO_PKG_VERSION"));
+use clap::Parser;
+
+fn main() -> std::process::ExitCode {
+    let cli = aocs::cli::Cli::parse();
+    std::process::ExitCode::from(aocs::cli::main(cli) as u8)
 }

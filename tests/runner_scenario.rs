@@ -40,7 +40,8 @@ max_dipole_am2 = 10.0
 
 [[timeline]]
 time_s = 1.0
-command = "dump_momentum"
+command = "set_mode"
+mode = "normal"
 
 [[faults]]
 time_s = 2.0

@@ -3,6 +3,8 @@
 //! are not whole numbers of dynamics steps, a timeline past the duration, a fault on a
 //! wheel that does not exist.
 
+use aocs_fsw::capacity::{MAX_THRUSTERS, MAX_WHEELS};
+use aocs_fsw::modes::ModeId;
 use nalgebra::{Matrix3, SymmetricEigen};
 
 use super::edge::{CommandKind, FaultEntry, FaultKind, ScenarioFile, SensorKind, Sensors, TimelineEntry};
@@ -20,6 +22,8 @@ pub type Failure = (KeyPath, String);
 /// The first failure.
 pub fn check(s: &ScenarioFile) -> Result<(), Failure> {
     check_rates(s)?;
+    check_capacity(s)?;
+    check_modes(s)?;
     check_inertia(s)?;
     check_attitude(s)?;
     check_directions(s)?;
@@ -173,21 +177,69 @@ fn check_time(s: &ScenarioFile, at: &KeyPath, time_s: f64) -> Result<(), Failure
     Ok(())
 }
 
+fn check_mode(at: KeyPath, name: &str) -> Result<(), Failure> {
+    if ModeId::from_name(name).is_some() {
+        return Ok(());
+    }
+    let names: Vec<&str> = ModeId::ALL.iter().map(|m| m.name()).collect();
+    Err((at, format!("must be a mode name ({}), got \"{name}\"", names.join(", "))))
+}
+
+fn check_modes(s: &ScenarioFile) -> Result<(), Failure> {
+    let mut named: Vec<(KeyPath, &str)> = Vec::new();
+    named.extend(s.fsw.initial_mode.as_deref().map(|m| (path("fsw.initial_mode"), m)));
+    named.extend(s.pass.final_mode.as_deref().map(|m| (path("pass.final_mode"), m)));
+    if let Some(ci) = &s.ci {
+        named.extend(ci.pass.final_mode.as_deref().map(|m| (path("ci.pass.final_mode"), m)));
+    }
+    named.into_iter().try_for_each(|(at, m)| check_mode(at, m))
+}
+
+fn check_capacity(s: &ScenarioFile) -> Result<(), Failure> {
+    let sc = &s.spacecraft;
+    for (key, count, max) in [
+        ("spacecraft.wheels", sc.wheels.len(), MAX_WHEELS),
+        ("spacecraft.thrusters", sc.thrusters.len(), MAX_THRUSTERS),
+    ] {
+        if count > max {
+            return Err((path(key), format!("has {count} entries, more than the flight software's capacity of {max}")));
+        }
+    }
+    Ok(())
+}
+
 fn check_timeline_entry(s: &ScenarioFile, at: &KeyPath, e: &TimelineEntry) -> Result<(), Failure> {
     check_time(s, at, e.time_s)?;
-    let (needs, name) = match e.command {
-        CommandKind::SetMode => (Some("mode"), "set_mode"),
-        CommandKind::Slew => (Some("target_euler_deg"), "slew"),
-        CommandKind::DumpMomentum => (None, "dump_momentum"),
+    let (needs, name): (&[&str], &str) = match e.command {
+        CommandKind::SetMode => (&["mode"], "set_mode"),
+        CommandKind::PointAt => (&["target_euler_deg"], "point_at"),
+        CommandKind::SetWheelHealth => (&["wheel", "healthy"], "set_wheel_health"),
     };
-    let given = [("mode", e.mode.is_some()), ("target_euler_deg", e.target_euler_deg.is_some())];
+    let given = [
+        ("mode", e.mode.is_some()),
+        ("target_euler_deg", e.target_euler_deg.is_some()),
+        ("wheel", e.wheel.is_some()),
+        ("healthy", e.healthy.is_some()),
+    ];
     for (field, present) in given {
-        if Some(field) == needs && !present {
+        let needed = needs.contains(&field);
+        if needed && !present {
             return Err((at.key(field), format!("is required by command {name}")));
         }
-        if Some(field) != needs && present {
+        if !needed && present {
             return Err((at.key(field), format!("is not used by command {name}")));
         }
+    }
+    if let Some(mode) = &e.mode {
+        check_mode(at.key("mode"), mode)?;
+    }
+    if let Some(w) = e.wheel
+        && w >= s.spacecraft.wheels.len()
+    {
+        return Err((
+            at.key("wheel"),
+            format!("must name one of the {} spacecraft.wheels (from 0), got {w}", s.spacecraft.wheels.len()),
+        ));
     }
     Ok(())
 }

@@ -346,21 +346,29 @@ pub struct TimelineEntry {
     /// Target mode (`set_mode`).
     #[serde(default)]
     pub mode: Option<String>,
-    /// Target roll, pitch, yaw relative to the reference frame (`slew`) [deg].
+    /// Target attitude, body from inertial, as roll, pitch, yaw of the 3-2-1 sequence
+    /// (`point_at`) [deg].
     #[serde(default)]
     pub target_euler_deg: Option<[f64; 3]>,
+    /// Wheel index from 0 (`set_wheel_health`).
+    #[serde(default)]
+    pub wheel: Option<usize>,
+    /// Whether the wheel may be used (`set_wheel_health`).
+    #[serde(default)]
+    pub healthy: Option<bool>,
 }
 
-/// Telecommands a timeline can send.
+/// Telecommands a timeline can send (the flight software's `Telecommand`s).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CommandKind {
-    /// Request a mode (needs `mode`).
+    /// Force a mode (needs `mode`).
     SetMode,
-    /// Slew to an attitude (needs `target_euler_deg`).
-    Slew,
-    /// Start a momentum dump.
-    DumpMomentum,
+    /// Set the pointing target and the end attitude of the next slew (needs
+    /// `target_euler_deg`).
+    PointAt,
+    /// Mark a wheel failed or recovered (needs `wheel` and `healthy`).
+    SetWheelHealth,
 }
 
 /// `[[faults]]`: one fault injected into the plant at a time.

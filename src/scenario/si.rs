@@ -1,5 +1,9 @@
 //! The scenario in SI units: the only place degrees, rpm and arcseconds are converted.
 
+use aocs_fsw::attitude::{EulerAngles, EulerSequence, Quaternion};
+use aocs_fsw::fsw::Telecommand;
+use aocs_fsw::modes::ModeId;
+
 use super::Scenario;
 use super::consistency::steps_per_period;
 use super::edge::{CommandKind, FaultKind, Pass, SensorKind};
@@ -48,24 +52,19 @@ pub struct Overrides {
     pub seed: Option<u64>,
 }
 
-/// Runner-side telecommand, SI.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Command {
-    /// Request a mode by name.
-    SetMode(String),
-    /// Slew to roll, pitch, yaw relative to the reference frame [rad].
-    Slew([f64; 3]),
-    /// Start a momentum dump.
-    DumpMomentum,
-}
-
 /// A telecommand at a time.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TimedCommand {
     /// Send time [s].
     pub time: f64,
-    /// The command.
-    pub command: Command,
+    /// The flight software's telecommand.
+    pub command: Telecommand,
+}
+
+/// The quaternion (body from inertial) of roll, pitch, yaw [rad] in the 3-2-1 sequence.
+pub fn quaternion_321(euler: [f64; 3]) -> Quaternion {
+    let [roll, pitch, yaw] = euler;
+    EulerAngles { roll, pitch, yaw }.dcm(EulerSequence::S321).to_quaternion()
 }
 
 /// A plant fault, SI.
@@ -174,9 +173,16 @@ impl Scenario {
             .map(|e| TimedCommand {
                 time: e.time_s,
                 command: match e.command {
-                    CommandKind::SetMode => Command::SetMode(e.mode.clone().unwrap_or_default()),
-                    CommandKind::Slew => Command::Slew(e.target_euler_deg.unwrap_or_default().map(deg)),
-                    CommandKind::DumpMomentum => Command::DumpMomentum,
+                    CommandKind::SetMode => {
+                        Telecommand::GoToMode(e.mode.as_deref().and_then(ModeId::from_name).unwrap_or_default())
+                    }
+                    CommandKind::PointAt => {
+                        Telecommand::PointAt(quaternion_321(e.target_euler_deg.unwrap_or_default().map(deg)))
+                    }
+                    CommandKind::SetWheelHealth => Telecommand::SetWheelHealth {
+                        wheel: u8::try_from(e.wheel.unwrap_or(0)).unwrap_or(u8::MAX),
+                        healthy: e.healthy.unwrap_or(true),
+                    },
                 },
             })
             .collect();

@@ -164,7 +164,7 @@ impl<W: Write + Seek> McapLog<W> {
         match self.writer.take() {
             Some(mut w) => {
                 w.finish()?;
-                Ok(())
+                w.into_inner().flush().map_err(|e| TelemetryError::Mcap(e.into()))
             }
             None => Ok(()),
         }
