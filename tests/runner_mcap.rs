@@ -2,7 +2,9 @@
 
 mod runner_support;
 
-use std::io::Cursor;
+use std::cell::RefCell;
+use std::io::{Cursor, Seek, Write};
+use std::rc::Rc;
 
 use aocs::fsw::Vector3;
 use aocs::fsw::attitude::Quaternion;
@@ -127,4 +129,63 @@ fn frame_transform_rotation_maps_body_to_inertial() {
 fn validator_rejects_a_payload_that_breaks_the_schema() {
     let bad = serde_json::json!({"q": [0.0, 0.0, 1.0], "rate_rad_s": [0.0, 0.0, 0.0], "euler_deg": [0.0, 0.0, 0.0]});
     assert!(validate(&Topic::TruthAttitude.schema(), &bad, "x").is_err());
+}
+
+/// A stream that accepts `limit` bytes and then fails every write, as a full disk does;
+/// the bytes it accepted stay readable through the shared buffer.
+struct FailingStream {
+    inner: Rc<RefCell<Cursor<Vec<u8>>>>,
+    limit: usize,
+}
+
+impl std::io::Write for FailingStream {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let mut inner = self.inner.borrow_mut();
+        if inner.position() as usize + buf.len() > self.limit {
+            return Err(std::io::Error::other("disk full (test)"));
+        }
+        inner.write(buf)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+impl std::io::Seek for FailingStream {
+    fn seek(&mut self, pos: std::io::SeekFrom) -> std::io::Result<u64> {
+        self.inner.borrow_mut().seek(pos)
+    }
+}
+
+fn wheels(t: f64) -> Wheels {
+    Wheels { speed_rad_s: vec![t; 4], speed_rpm: vec![t; 4], momentum_nms: vec![t; 4], torque_nm: vec![t; 4] }
+}
+
+#[test]
+fn stream_error_leaves_every_complete_chunk_readable() {
+    let shared = Rc::new(RefCell::new(Cursor::new(Vec::new())));
+    let mut log = McapLog::create(FailingStream { inner: Rc::clone(&shared), limit: 600_000 }, &info()).unwrap();
+    let mut written = 0u64;
+    let error = loop {
+        match log.log(written as f64 * 0.01, &wheels(written as f64 * 0.01)) {
+            Ok(()) => written += 1,
+            Err(e) => break e,
+        }
+    };
+    assert!(error.to_string().contains("disk full"), "{error}");
+    drop(log);
+    let bytes = shared.borrow().get_ref().clone();
+    let mut read = 0u64;
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let Ok(m) = m else { break };
+        assert_eq!(u64::from(m.sequence), read);
+        let v: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
+        validate(&Topic::Wheels.schema(), &v, "/wheels").unwrap();
+        read += 1;
+    }
+    // Every message of the complete chunks (at least one 256 KiB chunk) is readable;
+    // only the chunk being written when the stream failed is lost.
+    assert!(read > 0 && read <= written, "read {read} of {written}");
+    let per_chunk = aocs::telemetry::writer::CHUNK_SIZE / serde_json::to_vec(&wheels(1.0)).unwrap().len() as u64;
+    assert!(written - read <= 2 * per_chunk, "lost {} messages, a chunk holds about {per_chunk}", written - read);
 }

@@ -50,7 +50,10 @@ pub enum TelemetryError {
 impl fmt::Display for TelemetryError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            TelemetryError::Mcap(e) => write!(f, "MCAP write failed: {e}"),
+            TelemetryError::Mcap(e) => match std::error::Error::source(e) {
+                Some(cause) => write!(f, "MCAP write failed: {e}: {cause}"),
+                None => write!(f, "MCAP write failed: {e}"),
+            },
             TelemetryError::Json(e) => write!(f, "telemetry encoding failed: {e}"),
             TelemetryError::Finished => f.write_str("telemetry log already finished"),
         }
