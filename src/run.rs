@@ -178,7 +178,7 @@ pub fn execute(
             exit = ExitReason::Interrupted;
             break;
         }
-        let mut out = Outputs { log: &mut log, record: &mut record, log_step: step % rates.log_divider == 0 };
+        let mut out = Outputs { log: &mut log, record: &mut record, log_step: step.is_multiple_of(rates.log_divider) };
         if let Err(e) = sim.step(step, &rates, &mut out) {
             exit = ExitReason::Error(e.to_string());
             break;

@@ -3,7 +3,7 @@
 
 mod runner_support;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use aocs::interrupt::Interrupt;
 use aocs::record::Sample;
@@ -42,7 +42,7 @@ impl Simulation for Coast {
         let t = step as f64 * rates.dt;
         let half = 0.5 * self.rate * t;
         let q = [0.0, 0.0, half.sin(), half.cos()];
-        if step % rates.fsw_divider == 0 {
+        if step.is_multiple_of(rates.fsw_divider) {
             let e = self.error_deg.to_radians();
             out.record.sample(&Sample {
                 time: t,
@@ -78,12 +78,12 @@ fn tmp(name: &str) -> PathBuf {
     d
 }
 
-fn execute(dir: &PathBuf, options: &RunOptions, error_deg: f64) -> Exit {
+fn execute(dir: &Path, options: &RunOptions, error_deg: f64) -> Exit {
     run::prepare_dir(dir, std::path::Path::new("coast.toml"), options.force).unwrap();
     run::execute(&scenario(), options, dir, &mut Coast { rate: 0.01, error_deg }, &Interrupt::default())
 }
 
-fn summary(dir: &PathBuf) -> serde_json::Value {
+fn summary(dir: &Path) -> serde_json::Value {
     serde_json::from_slice(&std::fs::read(dir.join(run::SUMMARY_FILE)).unwrap()).unwrap()
 }
 
