@@ -3,7 +3,7 @@
 mod runner_support;
 
 use std::cell::RefCell;
-use std::io::{Cursor, Seek, Write};
+use std::io::Cursor;
 use std::rc::Rc;
 
 use aocs::fsw::Vector3;
