@@ -23,8 +23,11 @@ pub mod error;
 pub mod estimation;
 pub mod events;
 pub mod fsw;
+pub mod guidance;
+pub mod laws;
 pub mod modes;
 pub mod momentum;
+pub mod slew;
 pub mod spin;
 
 pub use error::{ConfigError, Problem};
