@@ -11,6 +11,8 @@
 //! - [`error`]: construction-time configuration errors and checks.
 //! - [`orbit`], [`ephemeris`], [`eclipse`]: two-body and Cowell orbits, burns, sun and moon,
 //!   shadow.
+//! - [`plant`]: the top-level [`Plant`] (`step(dt, &ActuatorInputs)`, `sense()`, truth).
+//! - [`sensors`], [`actuators`]: the sensor and actuator models of Sidi App. B and C.
 //! - [`rng`]: reproducible random streams derived from (seed, stream id).
 
 pub mod actuators;
@@ -22,5 +24,8 @@ pub mod error;
 pub mod flex;
 pub mod integrator;
 pub mod orbit;
+pub mod plant;
 pub mod rng;
 pub mod sensors;
+
+pub use plant::{ActuatorInputs, Plant, PlantConfig, SensorOutputs};

@@ -169,15 +169,7 @@ impl ErrorLaw {
         }
         let c = &self.config;
         let relative_rate = rates.body_rate - g.body_from_ref * rates.reference_rate;
-        let body_from_target = g.target_from_body.transpose();
-        let (rate_ff, accel_ff) = match c.feed_forward {
-            FeedForward::None => (Vector3::zeros(), Vector3::zeros()),
-            FeedForward::Rate => (c.gains.kd.component_mul(&(body_from_target * rates.command_rate)), Vector3::zeros()),
-            FeedForward::RateAndAcceleration => (
-                c.gains.kd.component_mul(&(body_from_target * rates.command_rate)),
-                c.inertia.component_mul(&(body_from_target * rates.command_acceleration)),
-            ),
-        };
+        let (rate_ff, accel_ff) = self.feed_forward(&g.target_from_body.transpose(), rates);
         let proportional = c.gains.k.component_mul(&g.error);
         let derivative = -c.gains.kd.component_mul(&relative_rate);
         let unsaturated = proportional + derivative + rate_ff + accel_ff;
@@ -200,6 +192,20 @@ impl ErrorLaw {
             status: if scaled.scale < 1.0 { LawStatus::Saturated } else { LawStatus::Nominal },
         };
         self.last
+    }
+
+    /// `(K_d ∘ ω_com, I ∘ ω̇_com)` in body axes as configured, from the commanded motion
+    /// in target axes and `body_from_target = Ãᵀ` [N·m].
+    fn feed_forward(&self, body_from_target: &Matrix3, rates: &RateInput) -> (Vector3, Vector3) {
+        let c = &self.config;
+        let rate = || c.gains.kd.component_mul(&(body_from_target * rates.command_rate));
+        match c.feed_forward {
+            FeedForward::None => (Vector3::zeros(), Vector3::zeros()),
+            FeedForward::Rate => (rate(), Vector3::zeros()),
+            FeedForward::RateAndAcceleration => {
+                (rate(), c.inertia.component_mul(&(body_from_target * rates.command_acceleration)))
+            }
+        }
     }
 }
 
