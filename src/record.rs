@@ -171,7 +171,7 @@ impl Record {
 
     /// Total thruster on-time [s].
     pub fn total_on_time(&self) -> f64 {
-        self.thrusters.iter().map(|t| t.on_time).sum()
+        self.thrusters.iter().map(|t| t.on_time).fold(0.0, |a, b| a + b)
     }
 }
 

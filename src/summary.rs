@@ -152,7 +152,7 @@ pub fn build(id: &RunId<'_>, record: &Record, criteria: &Criteria, exit: &ExitRe
         m.insert(format!("thruster.{i}.propellant_kg"), num(t.propellant));
     }
     m.insert("thruster_on_time_s".into(), num(record.total_on_time()));
-    m.insert("propellant_kg".into(), num(record.thrusters.iter().map(|t| t.propellant).sum()));
+    m.insert("propellant_kg".into(), num(record.thrusters.iter().map(|t| t.propellant).fold(0.0, |a, b| a + b)));
     let results = evaluate(criteria, record);
     let all = results.iter().all(|r| r.passed);
     for r in &results {

@@ -35,6 +35,7 @@ max_dipole_am2 = 10.0
 [spacecraft.sensors.gyro]
 [spacecraft.sensors.star_tracker]
 [spacecraft.sensors.sun_sensor]
+[spacecraft.sensors.coarse_sun_sensor]
 [spacecraft.sensors.earth_sensor]
 [spacecraft.sensors.magnetometer]
 

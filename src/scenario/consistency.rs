@@ -187,7 +187,6 @@ fn check_mode(at: KeyPath, name: &str) -> Result<(), Failure> {
 
 fn check_modes(s: &ScenarioFile) -> Result<(), Failure> {
     let mut named: Vec<(KeyPath, &str)> = Vec::new();
-    named.extend(s.fsw.initial_mode.as_deref().map(|m| (path("fsw.initial_mode"), m)));
     named.extend(s.pass.final_mode.as_deref().map(|m| (path("pass.final_mode"), m)));
     if let Some(ci) = &s.ci {
         named.extend(ci.pass.final_mode.as_deref().map(|m| (path("ci.pass.final_mode"), m)));
@@ -249,6 +248,7 @@ fn sensor_present(sensors: &Sensors, kind: SensorKind) -> bool {
         SensorKind::Gyro => sensors.gyro.is_some(),
         SensorKind::StarTracker => sensors.star_tracker.is_some(),
         SensorKind::SunSensor => sensors.sun_sensor.is_some(),
+        SensorKind::CoarseSunSensor => sensors.coarse_sun_sensor.is_some(),
         SensorKind::EarthSensor => sensors.earth_sensor.is_some(),
         SensorKind::Magnetometer => sensors.magnetometer.is_some(),
     }

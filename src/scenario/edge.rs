@@ -30,7 +30,7 @@ pub struct ScenarioFile {
     pub orbit: Orbit,
     /// Flight-software configuration.
     #[serde(default)]
-    pub fsw: Fsw,
+    pub fsw: super::edge_fsw::Fsw,
     /// Telecommands at times.
     #[serde(default)]
     pub timeline: Vec<TimelineEntry>,
@@ -190,6 +190,9 @@ pub struct Sensors {
     /// Sun sensor.
     #[serde(default)]
     pub sun_sensor: Option<SunSensor>,
+    /// Coarse sun sensors (wide field).
+    #[serde(default)]
+    pub coarse_sun_sensor: Option<CoarseSunSensor>,
     /// Earth (horizon) sensor.
     #[serde(default)]
     pub earth_sensor: Option<EarthSensor>,
@@ -242,6 +245,19 @@ fn default_sun_fov_deg() -> f64 {
 }
 fn default_boresight() -> [f64; 3] {
     [0.0, 0.0, 1.0]
+}
+
+/// `[spacecraft.sensors.coarse_sun_sensor]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CoarseSunSensor {
+    /// Direction noise, one sigma [deg].
+    #[serde(default = "default_coarse_noise_deg")]
+    pub noise_deg: f64,
+}
+
+fn default_coarse_noise_deg() -> f64 {
+    1.0
 }
 
 /// `[spacecraft.sensors.earth_sensor]`.
@@ -324,15 +340,6 @@ fn default_sma_m() -> f64 {
 }
 fn yes() -> bool {
     true
-}
-
-/// `[fsw]`: flight-software configuration.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Fsw {
-    /// Mode the flight software starts in.
-    #[serde(default)]
-    pub initial_mode: Option<String>,
 }
 
 /// `[[timeline]]`: one telecommand at a time.
@@ -421,6 +428,8 @@ pub enum SensorKind {
     StarTracker,
     /// `[spacecraft.sensors.sun_sensor]`.
     SunSensor,
+    /// `[spacecraft.sensors.coarse_sun_sensor]`.
+    CoarseSunSensor,
     /// `[spacecraft.sensors.earth_sensor]`.
     EarthSensor,
     /// `[spacecraft.sensors.magnetometer]`.

@@ -7,7 +7,9 @@
 
 pub mod consistency;
 pub mod edge;
+pub mod edge_fsw;
 pub mod error;
+pub mod fsw_config;
 pub mod keys;
 pub mod path;
 pub mod si;
@@ -48,7 +50,9 @@ pub fn parse(file: &str, text: &str) -> Result<Scenario, ScenarioError> {
     check_version(file, &index, &doc)?;
     let edge: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError::serde(file, &index, &e))?;
     keys::check_ranges(file, &index, &doc)?;
-    consistency::check(&edge).map_err(|(path, message)| ScenarioError::at(file, &index, &path, message))?;
+    let at = |(path, message): consistency::Failure| ScenarioError::at(file, &index, &path, message);
+    consistency::check(&edge).map_err(at)?;
+    fsw_config::fsw_config(&edge).map_err(at)?;
     Ok(Scenario { file: file.to_owned(), text: text.to_owned(), edge })
 }
 

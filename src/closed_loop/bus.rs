@@ -1,0 +1,142 @@
+//! The bus between the plant and the flight software: the plant's raw sensor outputs
+//! (sensor axes, sensor units) into the FSW's [`SensorFrame`], and the FSW's
+//! [`Commands`] into the plant's [`ActuatorInputs`]. Only these cross the boundary
+//! (DESIGN.md, "The data path"), with the conversions a real interface unit makes.
+
+use aocs_fsw::attitude::Quaternion;
+use aocs_fsw::fsw::{Commands, EarthAngles, Navigation, Reading, SensorFrame};
+use aocs_plant::dynamics::to_scalar_last;
+use aocs_plant::sensors::{Reading as PlantReading, SensorTruth};
+use aocs_plant::{ActuatorInputs, PlantConfig, SensorOutputs};
+use nalgebra::{Rotation3, Vector3};
+
+/// Fixed conversions of one spacecraft's sensor and actuator set.
+#[derive(Debug, Clone)]
+pub struct Bus {
+    gyro: Option<Rotation3<f64>>,
+    fine_sun: Option<Rotation3<f64>>,
+    coarse_sun: Vec<(Vector3<f64>, f64)>,
+    magnetometer: Option<Rotation3<f64>>,
+    /// Pseudo-inverse of the torquer axes (3 x rods, the commanded rods only) [-].
+    torquer_pinv: Option<nalgebra::DMatrix<f64>>,
+    /// Rods commanded by the FSW (the scenario's torquers; a residual rod follows).
+    commanded_rods: usize,
+    /// Residual dipole magnitude of the extra rod, if any [A·m²].
+    residual: Option<f64>,
+    wheels: usize,
+    thrusters: usize,
+}
+
+impl Bus {
+    /// The bus of `config`, where the first `commanded_rods` torquers take the FSW's
+    /// dipole and a following one (if `residual`) is held at that dipole [A·m²].
+    pub fn new(config: &PlantConfig, commanded_rods: usize, residual: Option<f64>) -> Self {
+        let s = &config.sensors;
+        let axes: Vec<Vector3<f64>> = config.torquers.iter().take(commanded_rods).map(|t| t.axis_body).collect();
+        let torquer_pinv = (!axes.is_empty()).then(|| {
+            let a = nalgebra::DMatrix::from_fn(3, axes.len(), |r, c| axes.get(c).map_or(0.0, |v| v[r]));
+            a.pseudo_inverse(1e-12).unwrap_or_else(|_| nalgebra::DMatrix::zeros(axes.len(), 3))
+        });
+        Self {
+            gyro: s.rate_gyros.first().map(|g| g.sensor_from_body),
+            fine_sun: s.fine_sun_sensors.first().map(|f| f.sensor_from_body),
+            coarse_sun: s.coarse_sun_sensors.iter().map(|c| (c.normal, c.peak_output)).collect(),
+            magnetometer: s.magnetometers.first().map(|m| m.sensor_from_body),
+            torquer_pinv,
+            commanded_rods,
+            residual,
+            wheels: config.body.wheels.len(),
+            thrusters: config.thrusters.len(),
+        }
+    }
+
+    /// The FSW frame at on-board time `time` [s] from the plant's `outputs`, with the
+    /// navigation data (position, velocity, sun and field model) uplinked from `truth`.
+    pub fn frame(
+        &self,
+        time: f64,
+        outputs: &SensorOutputs,
+        truth: &SensorTruth,
+        velocity: Vector3<f64>,
+    ) -> SensorFrame {
+        let mut frame = SensorFrame {
+            time,
+            gyro: rotated(self.gyro, outputs.rate_gyros.first()),
+            star_tracker: outputs.star_trackers.first().map_or_else(Reading::default, |r| Reading {
+                valid: r.valid,
+                value: Quaternion { q: to_scalar_last(&r.value) },
+            }),
+            sun: self.fine_sun_direction(outputs),
+            coarse_sun: self.coarse_sun_direction(outputs),
+            earth: outputs.earth_sensors.first().map_or_else(Reading::default, |r| Reading {
+                valid: r.valid,
+                value: EarthAngles { roll: r.value.roll, pitch: r.value.pitch },
+            }),
+            magnetometer: rotated(self.magnetometer, outputs.magnetometers.first()),
+            navigation: Reading::valid(Navigation {
+                position: truth.position,
+                velocity,
+                sun_direction: (truth.sun_position - truth.position).normalize(),
+                magnetic_field: truth.magnetic_field,
+            }),
+            ..SensorFrame::default()
+        };
+        for (slot, r) in frame.wheel_speed.iter_mut().zip(&outputs.tachometers) {
+            *slot = Reading { valid: r.valid, value: r.value };
+        }
+        frame
+    }
+
+    /// Fine sun sensor: `s_S ∝ (tan α, tan β, 1)` (Sidi Fig. B.3.6), into body axes.
+    fn fine_sun_direction(&self, outputs: &SensorOutputs) -> Reading<Vector3<f64>> {
+        match (self.fine_sun, outputs.fine_sun_sensors.first()) {
+            (Some(r), Some(m)) => {
+                let s = Vector3::new(m.value.alpha.tan(), m.value.beta.tan(), 1.0).normalize();
+                Reading { valid: m.valid, value: r.inverse() * s }
+            }
+            _ => Reading::default(),
+        }
+    }
+
+    /// Coarse sun sensors: `s ∝ Σ I_i n_i / I_0` over the ±X, ±Y, ±Z faces (each lit face
+    /// gives `I_0 cos α_i`, the component along its normal, Sidi Eq. B.3.1); valid when
+    /// any face is lit.
+    fn coarse_sun_direction(&self, outputs: &SensorOutputs) -> Reading<Vector3<f64>> {
+        let mut sum = Vector3::zeros();
+        let mut lit = false;
+        for ((normal, peak), r) in self.coarse_sun.iter().zip(&outputs.coarse_sun_sensors) {
+            if r.valid && *peak > 0.0 {
+                sum += normal * (r.value / peak);
+                lit = true;
+            }
+        }
+        let valid = lit && sum.norm() > 0.0;
+        Reading { valid, value: if valid { sum.normalize() } else { Vector3::zeros() } }
+    }
+
+    /// The plant's inputs for one dynamics step `[t, t + dt]` that starts `into_cycle`
+    /// seconds after the FSW cycle began: wheel torques and torquer dipoles held, each
+    /// thruster firing from the start of the cycle for its commanded on-time.
+    pub fn inputs(&self, commands: &Commands, into_cycle: f64, dt: f64, out: &mut ActuatorInputs) {
+        out.wheel_torques.clear();
+        out.wheel_torques.extend(commands.wheel_torque.iter().take(self.wheels));
+        out.thruster_on_times.clear();
+        out.thruster_on_times
+            .extend(commands.thruster_on_time.iter().take(self.thrusters).map(|on| (on - into_cycle).clamp(0.0, dt)));
+        out.torquer_dipoles.clear();
+        if let Some(pinv) = &self.torquer_pinv {
+            let m = pinv * nalgebra::DVector::from_column_slice(commands.dipole.as_slice());
+            out.torquer_dipoles.extend(m.iter().take(self.commanded_rods));
+        }
+        out.torquer_dipoles.extend(self.residual);
+        out.engine_on = commands.engine_on;
+    }
+}
+
+/// A three-axis reading in sensor axes, into body axes through `sensor_from_body`.
+fn rotated(r: Option<Rotation3<f64>>, m: Option<&PlantReading<Vector3<f64>>>) -> Reading<Vector3<f64>> {
+    match (r, m) {
+        (Some(r), Some(m)) => Reading { valid: m.valid, value: r.inverse() * m.value },
+        _ => Reading::default(),
+    }
+}

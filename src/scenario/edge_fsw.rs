@@ -1,0 +1,286 @@
+//! Edge types of the `[fsw]` table: the flight software's gains, limits and mission
+//! sequence, in the file's units (converted by [`super::fsw_config`]).
+
+use serde::{Deserialize, Serialize};
+
+/// `[fsw]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Fsw {
+    /// Mode the flight software starts in.
+    #[serde(default = "default_initial_mode")]
+    pub initial_mode: String,
+    /// Initial pointing target, body from inertial, roll-pitch-yaw of the 3-2-1 sequence [deg].
+    #[serde(default)]
+    pub initial_target_euler_deg: [f64; 3],
+    /// Attitude determination.
+    #[serde(default)]
+    pub estimator: Estimator,
+    /// Three-axis pointing law.
+    #[serde(default)]
+    pub pointing: Pointing,
+    /// Rate damping.
+    #[serde(default)]
+    pub rate_damping: RateDamping,
+    /// Sun pointing.
+    #[serde(default)]
+    pub sun_pointing: SunPointing,
+    /// Profiled slews.
+    #[serde(default)]
+    pub slew: Slew,
+    /// Wheel management.
+    #[serde(default)]
+    pub wheels: Wheels,
+    /// Magnetic unloading (absent: none).
+    #[serde(default)]
+    pub unloading: Option<Unloading>,
+    /// The mission sequence: the rules of every mode used (`safe` is added, terminal,
+    /// when not listed).
+    #[serde(default)]
+    pub modes: Vec<ModeRules>,
+}
+
+impl Default for Fsw {
+    fn default() -> Self {
+        Self {
+            initial_mode: default_initial_mode(),
+            initial_target_euler_deg: [0.0; 3],
+            estimator: Estimator::default(),
+            pointing: Pointing::default(),
+            rate_damping: RateDamping::default(),
+            sun_pointing: SunPointing::default(),
+            slew: Slew::default(),
+            wheels: Wheels::default(),
+            unloading: None,
+            modes: Vec::new(),
+        }
+    }
+}
+
+fn default_initial_mode() -> String {
+    "fine_pointing".to_owned()
+}
+
+macro_rules! defaults {
+    ($ty:ident { $($field:ident : $value:expr),* $(,)? }) => {
+        impl Default for $ty {
+            fn default() -> Self {
+                Self { $($field: $value),* }
+            }
+        }
+    };
+}
+
+/// `[fsw.estimator]`: the multiplicative extended Kalman filter and sensor noise.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Estimator {
+    /// Gyro angle random walk [deg/√s].
+    pub gyro_arw_deg_rt_s: f64,
+    /// Gyro rate random walk [deg/s^1.5].
+    pub gyro_rrw_deg_s_rt_s: f64,
+    /// Initial attitude 1-σ per axis [deg].
+    pub initial_attitude_sigma_deg: f64,
+    /// Initial gyro-bias 1-σ per axis [deg/s].
+    pub initial_bias_sigma_deg_s: f64,
+    /// Innovation gate (chi-square, 3 degrees of freedom) [-].
+    pub innovation_gate: f64,
+    /// Star-tracker 1-σ per axis [arcsec].
+    pub star_tracker_sigma_arcsec: f64,
+    /// Fine sun sensor 1-σ [deg].
+    pub sun_sigma_deg: f64,
+    /// Coarse sun sensor 1-σ [deg].
+    pub coarse_sun_sigma_deg: f64,
+    /// Earth sensor 1-σ [deg].
+    pub earth_sigma_deg: f64,
+    /// Magnetometer direction 1-σ [deg].
+    pub magnetometer_sigma_deg: f64,
+}
+
+defaults!(Estimator {
+    gyro_arw_deg_rt_s: 5.7e-4,
+    gyro_rrw_deg_s_rt_s: 5.7e-7,
+    initial_attitude_sigma_deg: 3.0,
+    initial_bias_sigma_deg_s: 0.003,
+    innovation_gate: 1000.0,
+    star_tracker_sigma_arcsec: 5.0,
+    sun_sigma_deg: 0.05,
+    coarse_sun_sigma_deg: 1.0,
+    earth_sigma_deg: 0.1,
+    magnetometer_sigma_deg: 1.0,
+});
+
+/// `[fsw.pointing]`: the quaternion error law (Sidi Eq. 7.2.15).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Pointing {
+    /// Closed-loop natural frequency [rad/s].
+    pub natural_frequency_rad_s: f64,
+    /// Damping ratio [-].
+    pub damping: f64,
+    /// Per-axis torque limit of the law [N·m].
+    pub torque_limit_nm: [f64; 3],
+}
+
+defaults!(Pointing { natural_frequency_rad_s: 0.1, damping: 0.9, torque_limit_nm: [0.2; 3] });
+
+/// `[fsw.rate_damping]`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RateDamping {
+    /// B-dot gain [A·m²·s/T] (absent: no B-dot).
+    pub bdot_gain_am2_s_t: Option<f64>,
+    /// Wheel rate-feedback gain per axis [N·m·s/rad] (absent: none).
+    pub wheel_gain_nms: Option<[f64; 3]>,
+}
+
+/// `[fsw.sun_pointing]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SunPointing {
+    /// Body axis pointed at the sun [-].
+    pub body_axis: [f64; 3],
+    /// Roll rate about the sun line once pointed [deg/s].
+    pub roll_rate_deg_s: f64,
+    /// Body rate of the sun search [deg/s].
+    pub search_rate_deg_s: [f64; 3],
+}
+
+defaults!(SunPointing { body_axis: [-1.0, 0.0, 0.0], roll_rate_deg_s: 0.0, search_rate_deg_s: [0.0, 0.0, 0.5] });
+
+/// `[fsw.slew]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Slew {
+    /// Eigen-axis rate limit [deg/s].
+    pub max_rate_deg_s: f64,
+    /// Eigen-axis acceleration limit [deg/s²].
+    pub max_acceleration_deg_s2: f64,
+}
+
+defaults!(Slew { max_rate_deg_s: 1.0, max_acceleration_deg_s2: 0.05 });
+
+/// Wheel saturation handling.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Saturation {
+    /// Scale the whole torque vector.
+    #[default]
+    ScaleVector,
+    /// Clip each wheel.
+    ClipEach,
+}
+
+/// `[fsw.wheels]`: how the flight software manages the wheels of `[spacecraft]`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Wheels {
+    /// Saturation handling.
+    pub saturation: Saturation,
+    /// Null-space momentum decay rate [1/s] (absent: no management).
+    pub null_space_gain_per_s: Option<f64>,
+    /// Null-space bias speeds [rpm] (absent: drive the null space to zero).
+    pub bias_speed_rpm: Option<Vec<f64>>,
+}
+
+/// `[fsw.unloading]`: magnetic unloading (Sidi §7.5).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Unloading {
+    /// Gain of Eq. 7.5.1 [1/s].
+    pub gain_per_s: f64,
+    /// Nominal wheel momentum, body axes [N·m·s].
+    #[serde(default)]
+    pub nominal_momentum_nms: [f64; 3],
+    /// Smallest usable field [T].
+    #[serde(default = "default_min_field_t")]
+    pub min_field_t: f64,
+    /// Excess momentum that starts unloading [N·m·s].
+    pub start_nms: f64,
+    /// Excess momentum that stops it [N·m·s].
+    pub stop_nms: f64,
+}
+
+fn default_min_field_t() -> f64 {
+    1e-6
+}
+
+/// `[[fsw.modes]]`: the rules of one mode.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModeRules {
+    /// The mode.
+    pub mode: String,
+    /// Transitions out, evaluated in order.
+    #[serde(default)]
+    pub transitions: Vec<Transition>,
+    /// Watchdog on the mode's duration [s].
+    #[serde(default)]
+    pub timeout_s: Option<f64>,
+    /// Mode entered when the watchdog expires.
+    #[serde(default)]
+    pub timeout_to: Option<String>,
+    /// Attitude error that sends the mode to `safe` [deg].
+    #[serde(default)]
+    pub max_attitude_error_deg: Option<f64>,
+    /// Body rate that sends the mode to `safe` [deg/s].
+    #[serde(default)]
+    pub max_rate_deg_s: Option<f64>,
+    /// Faults that send the mode to `safe`.
+    #[serde(default)]
+    pub safe_on: Vec<String>,
+    /// Persistence of a fault or limit violation before the fallback [s].
+    #[serde(default)]
+    pub fault_hold_s: f64,
+}
+
+/// A guard kind.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GuardKind {
+    /// `attitude_deg` and `rate_deg_s`.
+    AttitudeAndRateBelow,
+    /// `rate_deg_s`.
+    RateBelow,
+    /// `sensor`.
+    SensorValid,
+    /// `elapsed_s`.
+    ElapsedInMode,
+    /// `at_s`.
+    AtTime,
+    /// `wheel_fraction`.
+    WheelAtSpeed,
+    /// No argument.
+    BurnComplete,
+}
+
+/// `[[fsw.modes.transitions]]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Transition {
+    /// Mode entered.
+    pub to: String,
+    /// Condition.
+    pub guard: GuardKind,
+    /// Time the guard must hold [s].
+    #[serde(default)]
+    pub hold_s: f64,
+    /// Attitude-error limit [deg].
+    #[serde(default)]
+    pub attitude_deg: Option<f64>,
+    /// Rate limit [deg/s].
+    #[serde(default)]
+    pub rate_deg_s: Option<f64>,
+    /// Sensor that must be valid.
+    #[serde(default)]
+    pub sensor: Option<String>,
+    /// Time in mode [s].
+    #[serde(default)]
+    pub elapsed_s: Option<f64>,
+    /// On-board time [s].
+    #[serde(default)]
+    pub at_s: Option<f64>,
+    /// Wheel momentum fraction of the bias [-].
+    #[serde(default)]
+    pub wheel_fraction: Option<f64>,
+}

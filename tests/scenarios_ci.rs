@@ -1,0 +1,64 @@
+//! Every shipped scenario in `configs/` runs closed loop with `--ci` (its shorter variant
+//! with its own `[ci.pass]` criteria) through the `aocs` binary, exits 0 and meets those
+//! criteria; the same scenario and seed twice give byte-identical summaries and identical
+//! MCAP message payloads.
+
+mod runner_support;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn scenarios() -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).collect();
+    files.retain(|p| p.extension().is_some_and(|x| x == "toml"));
+    files.sort();
+    files
+}
+
+fn run_ci(scenario: &Path, out: &Path) -> (Option<i32>, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_aocs"))
+        .args(["run", "--ci", "--quiet", "--force", "-o"])
+        .arg(out)
+        .arg(scenario)
+        .output()
+        .unwrap();
+    (o.status.code(), String::from_utf8_lossy(&o.stderr).into_owned())
+}
+
+#[test]
+fn every_shipped_scenario_passes_its_ci_variant() {
+    let files = scenarios();
+    assert!(!files.is_empty(), "no scenarios in configs/");
+    let tmp = std::env::temp_dir().join(format!("aocs-scenarios-ci-{}", std::process::id()));
+    let mut failures = Vec::new();
+    for file in &files {
+        let name = file.file_stem().unwrap().to_string_lossy().into_owned();
+        let out = tmp.join(&name);
+        let (code, stderr) = run_ci(file, &out);
+        let summary: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+        println!("{name}: exit {code:?}, passed {}", summary["passed"]);
+        if code != Some(0) || summary["passed"] != serde_json::Value::Bool(true) || summary["complete"] != true {
+            failures.push(format!("{name}: exit {code:?}: {stderr}"));
+        }
+    }
+    std::fs::remove_dir_all(&tmp).ok();
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn same_scenario_and_seed_give_identical_summaries() {
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/leo_rw_slew.toml");
+    let tmp = std::env::temp_dir().join(format!("aocs-determinism-{}", std::process::id()));
+    let read = |dir: &Path| std::fs::read(dir.join("summary.json")).unwrap();
+    let (a, b) = (tmp.join("a"), tmp.join("b"));
+    assert_eq!(run_ci(&file, &a).0, Some(0));
+    assert_eq!(run_ci(&file, &b).0, Some(0));
+    assert_eq!(read(&a), read(&b));
+    let mcap = |dir: &Path| runner_support::read_mcap(&std::fs::read(dir.join("run.mcap")).unwrap());
+    let (ma, mb) = (mcap(&a), mcap(&b));
+    assert!(ma.messages.values().map(Vec::len).sum::<usize>() > 1000);
+    assert_eq!(ma.messages, mb.messages);
+    std::fs::remove_dir_all(&tmp).ok();
+}
