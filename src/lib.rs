@@ -3,6 +3,7 @@
 //! Runs mission scenarios closed loop between [`aocs_fsw`] and [`aocs_plant`]:
 //! [`scenario`] reads and validates the TOML scenario files, [`run`] drives a run and
 //! owns its outputs, [`telemetry`] writes the MCAP log, [`summary`] the summary JSON,
+//! [`plots`] the SVG plots,
 //! and [`cli`] is the `aocs` command line.
 #![deny(missing_docs)]
 
@@ -12,6 +13,7 @@ pub use aocs_plant as plant;
 pub mod cli;
 pub mod closed_loop;
 pub mod interrupt;
+pub mod plots;
 pub mod progress;
 pub mod record;
 pub mod run;

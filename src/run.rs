@@ -13,6 +13,7 @@ use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use crate::interrupt::Interrupt;
+use crate::plots::{self, PlotOptions};
 use crate::progress::Progress;
 use crate::record::Record;
 use crate::scenario::Scenario;
@@ -101,6 +102,10 @@ pub struct RunOptions {
     pub interrupt_after_steps: Option<u64>,
     /// Test hook: fail the summary write with an I/O error.
     pub fail_summary_write: bool,
+    /// `--plots`: write SVG plots from the finished MCAP file.
+    pub plots: bool,
+    /// Test hook: fail the plot write with an I/O error.
+    pub fail_plot_write: bool,
 }
 
 /// The files of a run.
@@ -139,7 +144,23 @@ pub fn prepare_dir(dir: &Path, scenario_file: &Path, force: bool) -> Result<(), 
     Ok(())
 }
 
-/// Runs `sim` for the scenario and writes `run.mcap` and `summary.json` into `dir`.
+/// Writes the plots of the finished log `mcap_path` into `dir`; false after reporting a
+/// failure on stderr, naming the file.
+fn write_plots(id: &RunId<'_>, options: &RunOptions, mcap_path: &Path, dir: &Path) -> bool {
+    let ci = if id.ci { " (ci)" } else { "" };
+    let plot_options =
+        PlotOptions { title: format!("{}{ci}, seed {}", id.scenario, id.seed), fail_write: options.fail_plot_write };
+    match plots::write_all(mcap_path, dir, &plot_options) {
+        Ok(_) => true,
+        Err(e) => {
+            eprintln!("aocs: {e}");
+            false
+        }
+    }
+}
+
+/// Runs `sim` for the scenario and writes `run.mcap`, `summary.json` and, with
+/// `options.plots`, the plots ([`plots::files`]) into `dir`.
 /// Returns the exit code and prints errors on stderr.
 pub fn execute(
     scenario: &Scenario,
@@ -213,6 +234,9 @@ pub fn execute(
     if let Err(e) = written {
         eprintln!("aocs: {}: {e}", summary_path.display());
         return Exit::Runtime;
+    }
+    if options.plots && !write_plots(&id, options, &mcap_path, dir) {
+        code = Exit::Runtime;
     }
     if code == Exit::Pass && !summary::passed(&summary) {
         eprintln!("aocs: {}: pass criteria failed", scenario.file);

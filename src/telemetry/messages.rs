@@ -5,7 +5,7 @@
 //! names its channel through [`Message::TOPIC`]; [`Topic::schema`] is the JSON Schema
 //! that every payload of the channel validates against (checked by the tests).
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 
 /// A telemetry channel.
@@ -228,7 +228,7 @@ pub trait Message: Serialize {
 macro_rules! message {
     ($ty:ident, $topic:ident, $doc:literal { $($(#[$fdoc:meta])* $field:ident : $fty:ty),* $(,)? }) => {
         #[doc = $doc]
-        #[derive(Debug, Clone, PartialEq, Serialize, Default)]
+        #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
         pub struct $ty {
             $($(#[$fdoc])* pub $field: $fty),*
         }

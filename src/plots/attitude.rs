@@ -1,0 +1,40 @@
+//! Attitude plots: the error per axis (linear, and |error| on a log axis to read fine
+//! pointing and convergence), and the true body rates.
+
+use super::chart::{Panel, figure};
+use super::data::RunData;
+
+/// Value-axis label of the attitude error panel.
+pub const ERROR_LABEL: &str = "attitude error [deg]";
+/// Value-axis label of the log panel.
+pub const ABS_ERROR_LABEL: &str = "|attitude error| [deg]";
+/// Value-axis label of the body-rate plot.
+pub const RATE_LABEL: &str = "body rate [deg/s]";
+
+/// Roll, pitch and yaw error of the flight software's target frame against the true
+/// attitude (`/fsw/attitude_error`, Sidi Eq. 7.2.13), linear and log of |error|.
+///
+/// # Errors
+/// A plotting failure.
+pub fn attitude_error(title: &str, data: &RunData) -> Result<String, String> {
+    let series = &data.attitude_error_deg;
+    let note = "no attitude error logged";
+    figure(
+        &format!("{title}: attitude error"),
+        data.end_time,
+        &[
+            Panel { y_label: ERROR_LABEL, series, log_abs: false, empty_note: note },
+            Panel { y_label: ABS_ERROR_LABEL, series, log_abs: true, empty_note: note },
+        ],
+    )
+}
+
+/// True body rate relative to inertial, body axes (`/truth/attitude`).
+///
+/// # Errors
+/// A plotting failure.
+pub fn body_rate(title: &str, data: &RunData) -> Result<String, String> {
+    let panel =
+        Panel { y_label: RATE_LABEL, series: &data.body_rate_deg_s, log_abs: false, empty_note: "no attitude logged" };
+    figure(&format!("{title}: body rate"), data.end_time, &[panel])
+}
