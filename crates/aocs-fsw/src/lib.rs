@@ -9,6 +9,43 @@
 //! Units are SI throughout (m, s, kg, N, N·m, N·m·s, rad, rad/s, A·m²). The attitude
 //! convention (scalar-last quaternion, `A(q)` mapping reference-frame components into
 //! body-frame components) is stated once, in [`attitude`].
+//!
+//! ## Embedding the flight software
+//!
+//! Build an [`fsw::FswConfig`] (here the documented example, then adapted), construct
+//! [`fsw::Fsw`] once at start-up (every check happens here), and call
+//! [`fsw::Fsw::step`] from your own scheduler at the configured period with the frame
+//! your sensor drivers assembled and the telecommands your command handler decoded.
+//! `step` never allocates, never panics and returns the actuator commands and a
+//! fixed-size telemetry record.
+//!
+//! ```
+//! use aocs_fsw::Vector3;
+//! use aocs_fsw::attitude::Quaternion;
+//! use aocs_fsw::fsw::{Fsw, FswConfig, Reading, SensorFrame, Telecommand};
+//! use aocs_fsw::modes::ModeId;
+//!
+//! let mut config = FswConfig::example_three_axis();
+//! config.pointing.natural_frequency = 0.08; // [rad/s], your own tuning
+//! let mut fsw = Fsw::try_new(config).expect("configuration checked once, at start-up");
+//!
+//! // One cycle of the on-board scheduler (every config.period = 0.1 s):
+//! let mut frame = SensorFrame { time: 0.0, ..SensorFrame::default() };
+//! frame.gyro = Reading::valid(Vector3::new(0.001, -0.002, 0.0005)); // [rad/s]
+//! frame.star_tracker = Reading::valid(Quaternion::IDENTITY);
+//! let output = fsw.step(&frame, &[Telecommand::GoToMode(ModeId::FinePointing)]);
+//!
+//! // Commands for the actuator drivers, telemetry for the downlink.
+//! let wheel_torques = output.commands.wheel_torque; // [N·m], one per wheel slot
+//! assert!(wheel_torques.iter().all(|t| t.is_finite() && t.abs() <= 0.2));
+//! assert_eq!(output.telemetry.mode, ModeId::FinePointing);
+//! for event in output.telemetry.events.iter() {
+//!     // every transition, fault and telecommand, with its time and cause
+//!     let _ = (event.time, event.kind);
+//! }
+//! ```
+//!
+//! `examples/embed.rs` runs that loop on the host against a hand-written rigid body.
 #![no_std]
 #![cfg_attr(test, allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic))]
 
