@@ -73,6 +73,9 @@ pub struct RunArgs {
     /// Test hook: fail the summary write with an I/O error.
     #[arg(long, hide = true)]
     pub test_fail_summary_write: bool,
+    /// Test hook: fail every MCAP write past this many bytes (a full disk).
+    #[arg(long, hide = true)]
+    pub test_fail_mcap_after_bytes: Option<u64>,
 }
 
 /// Runs the command line and returns the exit code.
@@ -153,6 +156,7 @@ fn run_command(args: &RunArgs) -> Exit {
         quiet: args.quiet,
         interrupt_after_steps: args.test_interrupt_after_steps,
         fail_summary_write: args.test_fail_summary_write,
+        fail_mcap_after_bytes: args.test_fail_mcap_after_bytes,
     };
     let dir = run::out_dir(&scenario, &options);
     if let Err((code, message)) = run::prepare_dir(&dir, &args.scenario, args.force) {

@@ -9,7 +9,6 @@
 
 use std::fmt;
 use std::fs::File;
-use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use crate::interrupt::Interrupt;
@@ -18,6 +17,7 @@ use crate::record::Record;
 use crate::scenario::Scenario;
 use crate::scenario::si::{Overrides, Rates};
 use crate::summary::{self, ExitReason, RunId};
+use crate::telemetry::sink::LogFile;
 use crate::telemetry::{McapLog, RunInfo, TelemetryError};
 
 /// The process exit codes of `aocs`.
@@ -36,7 +36,7 @@ pub enum Exit {
 }
 
 /// The telemetry log of a run on disk.
-pub type FileLog = McapLog<BufWriter<File>>;
+pub type FileLog = McapLog<LogFile>;
 
 /// A failure during the run.
 #[derive(Debug)]
@@ -101,6 +101,8 @@ pub struct RunOptions {
     pub interrupt_after_steps: Option<u64>,
     /// Test hook: fail the summary write with an I/O error.
     pub fail_summary_write: bool,
+    /// Test hook: fail every MCAP write past this many bytes.
+    pub fail_mcap_after_bytes: Option<u64>,
 }
 
 /// The files of a run.
@@ -161,7 +163,7 @@ pub fn execute(
     let mcap_path = dir.join(MCAP_FILE);
     let mut log = match File::create(&mcap_path)
         .map_err(|e| e.to_string())
-        .and_then(|f| McapLog::create(BufWriter::new(f), &info).map_err(|e| e.to_string()))
+        .and_then(|f| McapLog::create(LogFile::new(f, options.fail_mcap_after_bytes), &info).map_err(|e| e.to_string()))
     {
         Ok(log) => log,
         Err(e) => {

@@ -1,6 +1,8 @@
-//! Telemetry: the MCAP log of a run ([`writer`]) and its channels ([`messages`]).
+//! Telemetry: the MCAP log of a run ([`writer`]), its channels ([`messages`]) and the
+//! file it goes to ([`sink`]).
 
 pub mod messages;
+pub mod sink;
 pub mod writer;
 
 pub use messages::{Message, Topic};

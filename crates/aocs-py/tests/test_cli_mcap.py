@@ -7,6 +7,7 @@ JSON Schema, and `/tf` as `foxglove.FrameTransform`. An interrupted run must sti
 a file the reader opens, holding every message of its completed chunks.
 """
 
+import io
 import json
 import pathlib
 import signal
@@ -149,3 +150,39 @@ def test_interrupt_hook_gives_exit_130(tmp_path):
     assert result.returncode == 130, result.stderr
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["complete"] is False
+
+
+def test_summary_write_error_is_exit_3_and_the_mcap_file_still_opens(tmp_path):
+    result = run(tmp_path, "--ci", "--test-fail-summary-write")
+    assert result.returncode == 3, result.stderr
+    assert "summary.json" in result.stderr
+    with open(tmp_path / "run.mcap", "rb") as f:
+        reader = make_reader(f)
+        assert reader.get_summary() is not None
+        assert sum(1 for _ in reader.iter_messages(topics=["/truth/attitude"])) > 0
+
+
+def test_mcap_stream_error_is_exit_3_and_complete_chunks_stay_readable(tmp_path):
+    from mcap.records import Message
+    from mcap.stream_reader import StreamReader
+
+    limit = 300_000
+    result = run(tmp_path, "--test-fail-mcap-after-bytes", str(limit))
+    assert result.returncode == 3, result.stderr
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["complete"] is False and summary["exit_reason"].startswith("error")
+    data = (tmp_path / "run.mcap").read_bytes()
+    assert 0 < len(data) <= limit
+    messages = []
+    try:
+        for record in StreamReader(io.BytesIO(data)).records:
+            if isinstance(record, Message):
+                messages.append(record)
+    except Exception:  # the stream ends inside the chunk that was being written
+        pass
+    assert len(messages) > 1000
+    for m in messages:
+        json.loads(m.data)
+    # Whole log steps only, up to the last complete chunk: log times never go back.
+    times = [m.log_time for m in messages]
+    assert times == sorted(times)
