@@ -25,6 +25,23 @@ log_rate_hz = 1.0
 [spacecraft]
 mass_kg = 100.0
 inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 12.0, 0.0], [0.0, 0.0, 8.0]]
+[[spacecraft.wheels]]
+axis = [1.0, 0.0, 0.0]
+inertia_kg_m2 = 0.01
+max_torque_nm = 0.05
+max_speed_rpm = 6000.0
+[[spacecraft.wheels]]
+axis = [0.0, 1.0, 0.0]
+inertia_kg_m2 = 0.01
+max_torque_nm = 0.05
+max_speed_rpm = 6000.0
+[[spacecraft.wheels]]
+axis = [0.0, 0.0, 1.0]
+inertia_kg_m2 = 0.01
+max_torque_nm = 0.05
+max_speed_rpm = 6000.0
+[spacecraft.sensors.gyro]
+[spacecraft.sensors.star_tracker]
 [pass]
 final_mode = "fine_pointing"
 max_pointing_error_deg = 1.0

@@ -23,6 +23,18 @@ inertia_kg_m2 = 0.01
 max_torque_nm = 0.1
 max_speed_rpm = 6000.0
 
+[[spacecraft.wheels]]
+axis = [0.0, 1.0, 0.0]
+inertia_kg_m2 = 0.01
+max_torque_nm = 0.1
+max_speed_rpm = 6000.0
+
+[[spacecraft.wheels]]
+axis = [0.0, 0.0, 1.0]
+inertia_kg_m2 = 0.01
+max_torque_nm = 0.1
+max_speed_rpm = 6000.0
+
 [[spacecraft.thrusters]]
 position_m = [0.0, 1.0, 0.0]
 direction = [1.0, 0.0, 0.0]
@@ -38,6 +50,18 @@ max_dipole_am2 = 10.0
 [spacecraft.sensors.coarse_sun_sensor]
 [spacecraft.sensors.earth_sensor]
 [spacecraft.sensors.magnetometer]
+
+[fsw.unloading]
+gain_per_s = 0.001
+start_nms = 0.5
+stop_nms = 0.1
+
+[[fsw.modes]]
+mode = "standby"
+[[fsw.modes.transitions]]
+to = "safe"
+guard = "elapsed_in_mode"
+elapsed_s = 5.0
 
 [[timeline]]
 time_s = 1.0
@@ -60,7 +84,7 @@ fn err(text: &str) -> String {
 #[test]
 fn minimal_scenario_parses() {
     let s = scenario::parse("minimal.toml", MINIMAL).unwrap();
-    assert_eq!(s.edge.spacecraft.wheels.len(), 1);
+    assert_eq!(s.edge.spacecraft.wheels.len(), 3);
     assert_eq!(s.text, MINIMAL);
 }
 

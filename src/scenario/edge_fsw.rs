@@ -58,7 +58,7 @@ impl Default for Fsw {
 }
 
 fn default_initial_mode() -> String {
-    "fine_pointing".to_owned()
+    "standby".to_owned()
 }
 
 macro_rules! defaults {

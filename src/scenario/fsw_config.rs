@@ -133,6 +133,15 @@ fn mode_rules(path: &KeyPath, r: &edge_fsw::ModeRules) -> Result<ModeRules, Fail
     })
 }
 
+/// The rules of the initial mode when `[fsw.modes]` lists none: it stays there, and
+/// falls back to `safe` after 10 s of invalid or non-finite gyro data.
+fn default_rules() -> ModeRules {
+    let mut safe_on = FaultFlags::default();
+    safe_on.set(Fault::GyroInvalid, true);
+    safe_on.set(Fault::NonFiniteInput, true);
+    ModeRules { enabled: true, terminal: true, safe_on, fault_hold: 10.0, ..ModeRules::default() }
+}
+
 fn sequence(s: &ScenarioFile) -> Result<SequenceConfig, Failure> {
     let initial = mode(at("fsw.initial_mode"), &s.fsw.initial_mode)?;
     let mut seq = SequenceConfig { initial, ..SequenceConfig::default() };
@@ -151,7 +160,7 @@ fn sequence(s: &ScenarioFile) -> Result<SequenceConfig, Failure> {
     if s.fsw.modes.is_empty()
         && let Some(slot) = seq.rules_mut(initial)
     {
-        *slot = ModeRules { enabled: true, terminal: true, ..ModeRules::default() };
+        *slot = default_rules();
     }
     if let Some(slot) = seq.rules_mut(ModeId::Safe)
         && !slot.enabled
@@ -280,8 +289,14 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
     if config.rate_damping.bdot.is_some() && config.max_dipole.is_none() {
         return Err((at("fsw.rate_damping.bdot_gain_am2_s_t"), "needs spacecraft.torquers".to_owned()));
     }
-    Fsw::try_new(config).map_err(|e| {
-        (at("fsw"), format!("is rejected by the flight software: {} {}", e.parameter, e.problem.describe()))
+    Fsw::try_new(config).map_err(|e| match e.parameter {
+        "sequence.safe_reachable" => (
+            at("fsw.modes"),
+            "must give every mode a way to safe: safe_on, max_rate_deg_s or max_attitude_error_deg, \
+             or transitions or a timeout towards a mode that has one"
+                .to_owned(),
+        ),
+        _ => (at("fsw"), format!("is rejected by the flight software: {} {}", e.parameter, e.problem.describe())),
     })?;
     Ok(config)
 }

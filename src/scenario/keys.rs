@@ -305,7 +305,7 @@ pub const KEYS: &[KeyInfo] = &[
         "fsw.initial_mode",
         "string",
         "-",
-        Value("\"fine_pointing\""),
+        Value("\"standby\""),
         Any,
         "mode the flight software starts in (a mode name)",
     ),
