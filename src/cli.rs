@@ -76,6 +76,9 @@ pub struct RunArgs {
     /// Test hook: fail the plot write with an I/O error.
     #[arg(long, hide = true)]
     pub test_fail_plot_write: bool,
+    /// Test hook: fail every MCAP write past this many bytes (a full disk).
+    #[arg(long, hide = true)]
+    pub test_fail_mcap_after_bytes: Option<u64>,
 }
 
 /// Runs the command line and returns the exit code.
@@ -158,6 +161,7 @@ fn run_command(args: &RunArgs) -> Exit {
         fail_summary_write: args.test_fail_summary_write,
         plots: args.plots,
         fail_plot_write: args.test_fail_plot_write,
+        fail_mcap_after_bytes: args.test_fail_mcap_after_bytes,
     };
     let dir = run::out_dir(&scenario, &options);
     if let Err((code, message)) = run::prepare_dir(&dir, &args.scenario, args.force) {
