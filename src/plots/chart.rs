@@ -110,13 +110,28 @@ fn draw_panel(area: &Area<'_>, x: Range<f64>, panel: &Panel<'_>) -> Result<(), S
                 points: s.points.iter().map(|p| (p.0, p.1.abs().max(floor))).collect(),
             })
             .collect();
-        draw_curves(area, x, range.log_scale(), &Panel { series: &curves, ..*panel })
+        draw_curves(area, x, range.log_scale(), Some(&log_tick), &Panel { series: &curves, ..*panel })
     } else {
-        draw_curves(area, x, linear_range(panel.series), panel)
+        draw_curves(area, x, linear_range(panel.series), None, panel)
     }
 }
 
-fn draw_curves<Y>(area: &Area<'_>, x: Range<f64>, y: Y, panel: &Panel<'_>) -> Result<(), String>
+/// A log-axis tick label: three significant digits (plotters prints `9.999999999e-5`
+/// for 1e-4), in exponent form below 1e-3 and from 1e5.
+pub fn log_tick(v: &f64) -> String {
+    let r: f64 = format!("{v:.2e}").parse().unwrap_or(*v);
+    if r != 0.0 && !(1e-3..1e5).contains(&r.abs()) { format!("{r:e}") } else { format!("{r}") }
+}
+
+type Formatter<'f> = Option<&'f dyn Fn(&f64) -> String>;
+
+fn draw_curves<Y>(
+    area: &Area<'_>,
+    x: Range<f64>,
+    y: Y,
+    y_format: Formatter<'_>,
+    panel: &Panel<'_>,
+) -> Result<(), String>
 where
     Y: AsRangedCoord<Value = f64>,
     Y::CoordDescType: ValueFormatter<f64>,
@@ -127,7 +142,12 @@ where
         .y_label_area_size(80)
         .build_cartesian_2d(x, y)
         .map_err(err)?;
-    chart.configure_mesh().x_desc(TIME_LABEL).y_desc(panel.y_label).draw().map_err(err)?;
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(TIME_LABEL).y_desc(panel.y_label);
+    if let Some(f) = y_format {
+        mesh.y_label_formatter(f);
+    }
+    mesh.draw().map_err(err)?;
     let drawn: Vec<&Series> = panel.series.iter().filter(|s| !s.points.is_empty()).collect();
     if drawn.is_empty() {
         let (w, h) = area.dim_in_pixel();
@@ -165,4 +185,18 @@ fn color(i: usize) -> RGBAColor {
 fn text_anchor_centre() -> plotters::style::text_anchor::Pos {
     use plotters::style::text_anchor::{HPos, Pos, VPos};
     Pos::new(HPos::Center, VPos::Center)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::log_tick;
+
+    #[test]
+    fn log_ticks_are_short() {
+        assert_eq!(log_tick(&9.999_999_999e-5), "1e-4");
+        assert_eq!(log_tick(&0.009_999_999_9), "0.01");
+        assert_eq!(log_tick(&100.000_000_01), "100");
+        assert_eq!(log_tick(&2.5e-7), "2.5e-7");
+        assert_eq!(log_tick(&1e6), "1e6");
+    }
 }
