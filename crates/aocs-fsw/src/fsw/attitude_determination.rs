@@ -1,6 +1,6 @@
 //! Attitude determination as the modes use it: the MEKF, initialised from the star
-//! tracker or a TRIAD fix, propagated on the gyros and updated with whatever attitude
-//! sensors are valid this cycle.
+//! tracker or a TRIAD fix (sun and magnetometer, or sun and earth sensor), propagated
+//! on the gyros and updated with whatever attitude sensors are valid this cycle.
 
 use super::{CheckedFrame, EstimatorConfig};
 use crate::Vector3;
@@ -83,8 +83,12 @@ impl AttitudeDetermination {
         } else {
             let nav = f.navigation.value;
             let sun = if f.sun.valid { Some(f.sun.value) } else { f.coarse_sun.valid.then_some(f.coarse_sun.value) };
-            match (sun, f.magnetometer.valid && f.navigation.valid) {
-                (Some(s), true) => triad(&s, &f.magnetometer.value, &nav.sun_direction, &nav.magnetic_field),
+            let earth = f.earth.valid.then(|| nadir_from_angles(&f.earth.value)).flatten();
+            let nadir = (-nav.position).try_normalize(1.0);
+            match (sun, f.navigation.valid, f.magnetometer.valid, earth.zip(nadir)) {
+                (Some(s), true, true, _) => triad(&s, &f.magnetometer.value, &nav.sun_direction, &nav.magnetic_field),
+                // Sun and earth (the GEO missions, Sidi §1.2: no magnetometer or star tracker).
+                (Some(s), true, false, Some((e, n))) => triad(&s, &e, &nav.sun_direction, &n),
                 _ => None,
             }
         };

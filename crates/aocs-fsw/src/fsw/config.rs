@@ -1,6 +1,8 @@
 //! The configuration of the whole flight software, validated once by `Fsw::try_new`.
 
 use super::InputLimits;
+use super::mission_config::validate_mission;
+pub use super::mission_config::{EngineConfig, MomentumWheelConfig, PrecessionSetup, SpinConfig, ThrustersConfig};
 use crate::Vector3;
 use crate::actuation::{BdotConfig, WheelSetConfig};
 use crate::attitude::Quaternion;
@@ -159,6 +161,14 @@ pub struct FswConfig {
     pub slew: SlewLimits,
     /// Initial inertial pointing target of `fine_pointing` (reference -> body).
     pub initial_target: Quaternion,
+    /// Reaction thrusters, if any (the GEO and spinning missions).
+    pub thrusters: Option<ThrustersConfig>,
+    /// Apogee boost motor, if any.
+    pub engine: Option<EngineConfig>,
+    /// Momentum wheel and the bias loops of `normal`, if any.
+    pub momentum_wheel: Option<MomentumWheelConfig>,
+    /// Spin-stabilised modes, if any.
+    pub spin: Option<SpinConfig>,
 }
 
 impl FswConfig {
@@ -191,6 +201,12 @@ impl FswConfig {
         if self.initial_target.try_normalize().is_none() {
             return Err(ConfigError::new("initial_target", Problem::NotFinite));
         }
-        Ok(())
+        validate_mission(
+            self.period,
+            self.thrusters.as_ref(),
+            self.engine.as_ref(),
+            self.momentum_wheel.as_ref(),
+            self.spin.as_ref(),
+        )
     }
 }

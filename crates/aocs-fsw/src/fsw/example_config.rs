@@ -90,6 +90,10 @@ impl FswConfig {
             // 78 % of the X-axis torque authority (0.2 N·m / 120 kg·m²) leaves margin for feedback.
             slew: SlewLimits { max_rate: 3.0 * DEG, max_acceleration: 0.075 * DEG },
             initial_target: Quaternion::IDENTITY,
+            thrusters: None,
+            engine: None,
+            momentum_wheel: None,
+            spin: None,
         }
     }
 }

@@ -1,38 +1,26 @@
 //! `Fsw`: the estimators, guidance, laws and actuator logic, with the mode manager
 //! deciding each cycle which of them is in charge.
 
+use super::bias_modes::BiasLoops;
+use super::burn::BurnMonitor;
+use super::spin_modes::SpinControl;
+use super::thruster_chain::{Modulation, ThrusterChain};
 use super::{
-    Actuators, AttitudeDetermination, CheckedFrame, Commands, FswConfig, ParameterTable, SensorFrame, StepOutput,
-    Telecommand, Telemetry, check_frame,
+    Actuators, AttitudeDetermination, CheckedFrame, Commands, EarthAngles, FswConfig, ParameterTable, SensorFrame,
+    StepOutput, Telecommand, Telemetry, check_frame,
 };
 use crate::Vector3;
 use crate::actuation::Bdot;
 use crate::attitude::Quaternion;
-use crate::capacity::MAX_WHEELS;
+use crate::capacity::{MAX_THRUSTERS, MAX_WHEELS};
 use crate::error::{ConfigError, Problem, in_range, positive};
 use crate::events::{Event, EventKind, EventList, Rejection};
-use crate::guidance::{
-    Guidance, GuidanceConfig, GuidanceInput, PointingTarget, Reference, SlewProfile, SlewProfileConfig,
-};
-use crate::laws::{ErrorLawConfig, FeedForward, LawOutput, LawStatus, LoopShape, PdGains, QuaternionLaw};
-use crate::modes::{Fault, FaultFlags, GuardInputs, ModeId, ModeManager};
+use crate::guidance::{Guidance, GuidanceConfig, PointingTarget, Reference};
+use crate::laws::{ErrorLawConfig, FeedForward, LawOutput, LoopShape, PdGains, QuaternionLaw};
+use crate::modes::{Fault, FaultFlags, ModeId, ModeManager};
 
 /// Telecommands processed per cycle; more are rejected with [`Rejection::TooMany`].
 pub const MAX_TELECOMMANDS_PER_STEP: usize = 8;
-
-/// The modes this build implements; a sequence that enables any other is rejected.
-const IMPLEMENTED: [ModeId; 10] = [
-    ModeId::Standby,
-    ModeId::RateDamping,
-    ModeId::SunAcquisition,
-    ModeId::SunPointing,
-    ModeId::EarthAcquisition,
-    ModeId::GeoEarthAcquisition,
-    ModeId::FinePointing,
-    ModeId::Slew,
-    ModeId::Safe,
-    ModeId::GyroCalibration,
-];
 
 /// Parameters loaded from the ground and currently active (reported in telemetry).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -50,27 +38,75 @@ pub struct ActiveParameters {
 /// `period` seconds. `step` does not allocate, does not panic and does bounded work.
 #[derive(Debug, Clone)]
 pub struct Fsw {
-    config: FswConfig,
-    manager: ModeManager,
-    estimator: AttitudeDetermination,
-    guidance: Guidance,
-    law: QuaternionLaw,
-    bdot: Option<Bdot>,
-    actuators: Actuators,
-    target: Quaternion,
+    pub(super) config: FswConfig,
+    pub(super) manager: ModeManager,
+    pub(super) estimator: AttitudeDetermination,
+    pub(super) guidance: Guidance,
+    pub(super) law: QuaternionLaw,
+    pub(super) bdot: Option<Bdot>,
+    pub(super) actuators: Actuators,
+    pub(super) target: Quaternion,
     parameters: ActiveParameters,
     pending: Option<(f64, ParameterTable)>,
     clock: Option<f64>,
     faults: FaultFlags,
-    guided_mode: Option<ModeId>,
+    pub(super) guided_mode: Option<ModeId>,
+    pub(super) thrusters: Option<ThrusterChain>,
+    pub(super) bias: Option<BiasLoops>,
+    pub(super) burn: Option<BurnMonitor>,
+    pub(super) spin: Option<SpinControl>,
+    /// The mode whose controllers were last initialised.
+    entered: Option<ModeId>,
+    /// The sun modes fly the direct sun-sensor law: entered without an attitude fix.
+    pub(super) sun_direct: bool,
+    /// Last valid earth-sensor angles (the bias modes' error when the sensor drops out).
+    pub(super) last_earth: Option<EarthAngles>,
+}
+
+/// Which actuators realise a control torque.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Route {
+    /// The reaction wheels.
+    Wheels,
+    /// The thrusters, through the given modulation.
+    Thrusters(Modulation),
+    /// Nothing (or explicit jet on-times).
+    None,
 }
 
 /// The control decision of one cycle before the actuator chain.
-struct Control {
-    torque: Vector3,
-    dipole: Vector3,
-    law: LawOutput,
-    reference: Option<Reference>,
+pub(super) struct Control {
+    pub(super) torque: Vector3,
+    pub(super) dipole: Vector3,
+    pub(super) law: LawOutput,
+    pub(super) reference: Option<Reference>,
+    pub(super) route: Route,
+    /// Momentum-wheel motor torque [N·m], when the mode drives the wheel.
+    pub(super) wheel_torque: Option<f64>,
+    pub(super) engine_on: bool,
+    /// Explicit thruster on-times [s] (precession kicks).
+    pub(super) jets: Option<[f64; MAX_THRUSTERS]>,
+}
+
+impl Control {
+    /// No torque, no actuator.
+    pub(super) fn idle() -> Self {
+        Self::torque(Vector3::zeros(), LawOutput::default(), Route::None)
+    }
+
+    /// A torque request through `route`, with the law terms `law` for telemetry.
+    pub(super) fn torque(torque: Vector3, law: LawOutput, route: Route) -> Self {
+        Self {
+            torque,
+            dipole: Vector3::zeros(),
+            law,
+            reference: None,
+            route,
+            wheel_torque: None,
+            engine_on: false,
+            jets: None,
+        }
+    }
 }
 
 impl Fsw {
@@ -89,6 +125,10 @@ impl Fsw {
         let bdot = config.rate_damping.bdot.map(Bdot::try_new).transpose()?;
         let target = config.initial_target.try_normalize().unwrap_or(Quaternion::IDENTITY);
         let guidance = Guidance::try_new(GuidanceConfig { target: PointingTarget::Inertial { attitude: target } })?;
+        let bias_modulator = config.momentum_wheel.as_ref().map(|w| &w.modulator);
+        let thrusters = config.thrusters.as_ref().map(|t| ThrusterChain::try_new(t, bias_modulator)).transpose()?;
+        let bias = config.momentum_wheel.map(BiasLoops::try_new).transpose()?;
+        let spin = config.spin.map(|s| SpinControl::try_new(s, config.inertia.z)).transpose()?;
         Ok(Self {
             manager: ModeManager::try_new(config.sequence)?,
             estimator: AttitudeDetermination::try_new(config.estimator)?,
@@ -106,6 +146,13 @@ impl Fsw {
             clock: None,
             faults: FaultFlags::default(),
             guided_mode: None,
+            thrusters,
+            bias,
+            burn: config.engine.map(BurnMonitor::new),
+            spin,
+            entered: None,
+            sun_direct: false,
+            last_earth: None,
             config,
         })
     }
@@ -130,27 +177,104 @@ impl Fsw {
         self.apply_telecommands(telecommands, now, &mut events);
         self.activate_pending(now, &mut events);
         let updates = self.estimator.step(&checked);
-        let (speeds, wheel_fault) = wheel_speeds(&checked, self.config.wheels.map_or(0, |w| w.set.count));
+        let count = self.config.wheels.map_or(0, |w| w.set.count);
+        let momentum_wheel = self.config.momentum_wheel.map(|w| w.index);
+        let (speeds, wheel_fault) = wheel_speeds(&checked, |i| i < count || momentum_wheel == Some(i));
         let mut faults = self.mask_faults(checked.faults);
         faults.set(Fault::WheelInvalid, wheel_fault);
         self.record_fault_edges(faults, now, &mut events);
 
+        if checked.frame.earth.valid {
+            self.last_earth = Some(checked.frame.earth.value);
+        }
+
         let before = self.manager.mode();
-        let h_wheels = self.actuators.wheel_body_momentum(&speeds);
+        if self.entered != Some(before) {
+            self.enter(before, &checked);
+        }
+        let h_wheels = self.actuators.wheel_body_momentum(&speeds) + self.momentum_wheel_body(&speeds);
         let mut control = self.control(before, &checked, checked.dt, &h_wheels);
-        let inputs = self.guard_inputs(now, &control, &checked, faults);
+        let inputs = self.guard_inputs(now, &control, &checked, faults, &speeds);
         let mode = self.manager.step(&inputs, &mut events);
         if mode != before {
+            self.enter(mode, &checked);
             control = self.control(mode, &checked, 0.0, &h_wheels);
         }
         let field = checked.frame.magnetometer.valid.then_some(&checked.frame.magnetometer.value);
-        let commands = if mode == ModeId::Standby {
-            Commands::default()
-        } else {
-            self.actuators.command(&control.torque, &control.dipole, &speeds, field)
-        };
-        let telemetry = self.telemetry(now, &control, updates, self.actuators.wheel_momentum(&speeds), faults, events);
+        let commands = self.command(mode, &control, &speeds, field);
+        if let (Some(b), true) = (self.burn.as_mut(), commands.engine_on) {
+            b.fire(self.config.period);
+        }
+        let telemetry = self.telemetry(now, &control, updates, self.wheel_momentum(&speeds), faults, events);
         StepOutput { commands, telemetry }
+    }
+
+    /// Initialises the controllers of `mode` on entry.
+    fn enter(&mut self, mode: ModeId, checked: &CheckedFrame) {
+        self.entered = Some(mode);
+        self.sun_direct = !self.estimator.initialised();
+        if let Some(t) = self.thrusters.as_mut() {
+            t.reset();
+        }
+        if let Some(b) = self.bias.as_mut() {
+            b.reset();
+        }
+        if let (Some(b), ModeId::ApogeeBoost | ModeId::SpinDeltaV) = (self.burn.as_mut(), mode) {
+            b.start();
+        }
+        if let Some(s) = self.spin.as_mut() {
+            s.reset();
+            if mode == ModeId::SpinPrecession {
+                s.start_precession(&self.estimator.attitude(), &checked.frame.navigation.value.sun_direction);
+            }
+        }
+    }
+
+    /// The actuator commands of `control` in `mode`.
+    fn command(
+        &mut self,
+        mode: ModeId,
+        control: &Control,
+        speeds: &[f64; MAX_WHEELS],
+        field: Option<&Vector3>,
+    ) -> Commands {
+        if mode == ModeId::Standby {
+            return Commands::default();
+        }
+        let wheel_request = if control.route == Route::Wheels { control.torque } else { Vector3::zeros() };
+        let mut out = self.actuators.command(&wheel_request, &control.dipole, speeds, field);
+        if let (Route::Thrusters(m), Some(t)) = (control.route, self.thrusters.as_mut()) {
+            out.thruster_on_time = t.on_times(&control.torque, m, self.config.period);
+        }
+        if let Some(jets) = control.jets {
+            out.thruster_on_time = jets;
+        }
+        if let (Some(w), Some(t)) = (&self.config.momentum_wheel, control.wheel_torque)
+            && let Some(slot) = out.wheel_torque.get_mut(w.index)
+        {
+            *slot = if t.is_finite() { t.clamp(-w.max_torque, w.max_torque) } else { 0.0 };
+        }
+        out.engine_on = control.engine_on;
+        out
+    }
+
+    /// Momentum-wheel momentum in body axes [N·m·s] (zero without one).
+    fn momentum_wheel_body(&self, speeds: &[f64; MAX_WHEELS]) -> Vector3 {
+        match (&self.bias, &self.config.momentum_wheel) {
+            (Some(b), Some(w)) => b.body_momentum(speeds.get(w.index).copied().unwrap_or(0.0)),
+            _ => Vector3::zeros(),
+        }
+    }
+
+    /// Momentum of each wheel slot [N·m·s]: reaction wheels and the momentum wheel.
+    fn wheel_momentum(&self, speeds: &[f64; MAX_WHEELS]) -> [f64; MAX_WHEELS] {
+        let mut h = self.actuators.wheel_momentum(speeds);
+        if let (Some(b), Some(w)) = (&self.bias, &self.config.momentum_wheel)
+            && let (Some(slot), Some(speed)) = (h.get_mut(w.index), speeds.get(w.index))
+        {
+            *slot = b.momentum(*speed);
+        }
+        h
     }
 
     /// The on-board clock: the frame time when it advances, else the last time plus `dt`.
@@ -194,6 +318,7 @@ impl Fsw {
             Telecommand::GoToMode(mode) => {
                 self.manager.command(mode, now, events)?;
                 self.guided_mode = None;
+                self.entered = None;
                 Ok(())
             }
             Telecommand::PointAt(q) => {
@@ -221,6 +346,12 @@ impl Fsw {
         let Some((_, table)) = self.pending.filter(|(at, _)| now >= *at) else { return };
         match table {
             ParameterTable::SunSensorBias(bias) => self.parameters.sun_sensor_bias = bias,
+            ParameterTable::ApogeeBurn { delta_v, max_duration } => {
+                // Validated at load (an engine is fitted); a failure changes nothing.
+                if let Some(b) = self.burn.as_mut() {
+                    let _ = b.load(delta_v, max_duration);
+                }
+            }
             ParameterTable::PointingBandwidth { natural_frequency, damping } => {
                 // Validated at load; a failure here leaves the old law in place.
                 if let Ok(law) = pointing_law(&self.config, natural_frequency, damping) {
@@ -262,140 +393,6 @@ impl Fsw {
         self.faults = faults;
     }
 
-    /// The control of `mode` this cycle (`dt` [s] advances guidance clocks; `h_wheels`
-    /// is the wheel momentum in body axes [N·m·s]).
-    fn control(&mut self, mode: ModeId, checked: &CheckedFrame, dt: f64, h_wheels: &Vector3) -> Control {
-        let rate = self.estimator.rate();
-        let f = &checked.frame;
-        match mode {
-            ModeId::Standby => Control {
-                torque: Vector3::zeros(),
-                dipole: Vector3::zeros(),
-                law: LawOutput::default(),
-                reference: None,
-            },
-            ModeId::RateDamping => {
-                let dipole = match (&mut self.bdot, f.magnetometer.valid) {
-                    (Some(b), true) => b.step(&f.magnetometer.value, checked.dt).dipole,
-                    _ => Vector3::zeros(),
-                };
-                let torque = self.config.rate_damping.wheel_gain.map_or(Vector3::zeros(), |k| -k.component_mul(&rate));
-                let law =
-                    LawOutput { relative_rate: rate, derivative: torque, torque, scale: 1.0, ..Default::default() };
-                Control { torque, dipole, law, reference: None }
-            }
-            _ => {
-                let mut c = self.pointing(mode, checked, dt);
-                c.torque += self.gyroscopic_torque(h_wheels);
-                c
-            }
-        }
-    }
-
-    /// Gyroscopic decoupling `ω × (I ω + h_w)` [N·m]: the coupling terms of Euler's
-    /// equation with wheels (Sidi §4.8, Eq. 4.8.14), cancelled so that each axis of the
-    /// law sees the double integrator it was designed for (large rates in slews, and
-    /// the wheels' stored momentum).
-    fn gyroscopic_torque(&self, h_wheels: &Vector3) -> Vector3 {
-        let w = self.estimator.rate();
-        let h = self.config.inertia.component_mul(&w) + h_wheels;
-        let t = w.cross(&h);
-        if t.iter().all(|x| x.is_finite()) { t } else { Vector3::zeros() }
-    }
-
-    /// Guidance for `mode` and the quaternion law (Sidi Eq. 7.2.15) to its reference.
-    fn pointing(&mut self, mode: ModeId, checked: &CheckedFrame, dt: f64) -> Control {
-        if self.guided_mode != Some(mode) {
-            self.enter_guidance(mode);
-        }
-        let f = &checked.frame;
-        let nav = f.navigation.value;
-        let sun_seen = (f.sun.valid || f.coarse_sun.valid) && f.navigation.valid;
-        let input = GuidanceInput {
-            attitude: self.estimator.attitude(),
-            position: nav.position,
-            velocity: nav.velocity,
-            sun: sun_seen.then_some(nav.sun_direction),
-        };
-        let reference = self.guidance.step(&input, dt).reference;
-        let law = if self.estimator.initialised() {
-            self.law.step(&self.estimator.attitude(), &reference.attitude, &reference.rate_input(self.estimator.rate()))
-        } else {
-            // No absolute attitude yet: damp the rates only.
-            let kd = self.law.config().gains.kd;
-            let torque = -kd.component_mul(&self.estimator.rate());
-            LawOutput {
-                error_angle: core::f64::consts::PI,
-                relative_rate: self.estimator.rate(),
-                derivative: torque,
-                torque,
-                scale: 1.0,
-                status: LawStatus::Nominal,
-                ..Default::default()
-            }
-        };
-        Control { torque: law.torque, dipole: Vector3::zeros(), law, reference: Some(reference) }
-    }
-
-    /// Sets the guidance target of `mode` on entry.
-    fn enter_guidance(&mut self, mode: ModeId) {
-        let sp = self.config.sun_pointing;
-        let target = match mode {
-            ModeId::SunAcquisition => PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: 0.0 },
-            ModeId::SunPointing | ModeId::GyroCalibration => {
-                PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: sp.roll_rate }
-            }
-            ModeId::Safe => match sp.search_rate.try_normalize(1e-12) {
-                Some(axis) => PointingTarget::SunSafe {
-                    sun_axis: sp.body_axis,
-                    search_axis: axis,
-                    search_rate: sp.search_rate.norm(),
-                },
-                None => PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: 0.0 },
-            },
-            ModeId::EarthAcquisition | ModeId::GeoEarthAcquisition => PointingTarget::Nadir,
-            ModeId::Slew => {
-                let limits = self.config.slew;
-                let plan = SlewProfile::try_new(SlewProfileConfig {
-                    start: self.estimator.attitude(),
-                    end: self.target,
-                    max_rate: limits.max_rate,
-                    max_acceleration: limits.max_acceleration,
-                });
-                match plan {
-                    Ok(p) => PointingTarget::Slew(p),
-                    Err(_) => PointingTarget::Inertial { attitude: self.target },
-                }
-            }
-            _ => PointingTarget::Inertial { attitude: self.target },
-        };
-        // Every target above is built from validated configuration; on the impossible
-        // failure the previous target stays.
-        let _ = self.guidance.set_target(target);
-        self.guided_mode = Some(mode);
-    }
-
-    fn guard_inputs(&self, now: f64, control: &Control, checked: &CheckedFrame, faults: FaultFlags) -> GuardInputs {
-        let rate = match control.reference {
-            Some(_) => control.law.relative_rate.norm(),
-            None => self.estimator.rate().norm(),
-        };
-        // A slew is judged against its end attitude, not the moving profile reference.
-        let attitude_error = match self.manager.mode() {
-            ModeId::Slew => self.estimator.attitude().error_to(&self.target).angle(),
-            _ => control.law.error_angle,
-        };
-        GuardInputs {
-            time: now,
-            attitude_error,
-            rate,
-            sensors: checked.status(),
-            wheel_momentum_fraction: 0.0,
-            burn_complete: false,
-            faults,
-        }
-    }
-
     fn telemetry(
         &self,
         now: f64,
@@ -425,6 +422,7 @@ impl Fsw {
             law: control.law,
             torque_command: control.torque,
             wheel_momentum,
+            burn: self.burn.map(|b| b.status()).unwrap_or_default(),
             faults,
             events,
         }
@@ -452,6 +450,13 @@ fn validate_table(config: &FswConfig, table: &ParameterTable) -> Result<(), Conf
         ParameterTable::SunSensorBias(b) => {
             b.iter().try_for_each(|&x| in_range("sun_sensor_bias", x, -0.1, 0.1).map(|_| ()))
         }
+        ParameterTable::ApogeeBurn { delta_v, max_duration } => {
+            if config.engine.is_none() {
+                return Err(ConfigError::new("engine", Problem::Unsupported));
+            }
+            positive("delta_v", delta_v)?;
+            positive("max_duration", max_duration).map(|_| ())
+        }
         ParameterTable::PointingBandwidth { natural_frequency, damping } => {
             positive("natural_frequency", natural_frequency)?;
             in_range("damping", damping, 0.05, 5.0)?;
@@ -460,16 +465,30 @@ fn validate_table(config: &FswConfig, table: &ParameterTable) -> Result<(), Conf
     }
 }
 
-/// Every enabled mode must be implemented and have the actuators it needs.
+/// Every enabled mode must have the actuators and sections it needs: three-axis modes
+/// wheels or thrusters; burns an engine and thrusters; the bias modes a momentum wheel
+/// and thrusters; the spin modes their section and thrusters.
 fn check_modes_supported(config: &FswConfig, actuators: &Actuators) -> Result<(), ConfigError> {
+    let thrusters = config.thrusters.is_some();
+    let engine = config.engine.is_some() && thrusters;
+    let spin = config.spin.is_some() && thrusters;
+    let attitude = actuators.has_wheels() || thrusters;
     for mode in ModeId::ALL.iter().copied().filter(|&m| config.sequence.is_enabled(m)) {
-        if !IMPLEMENTED.contains(&mode) {
-            return Err(ConfigError::new(mode.name(), Problem::Unsupported));
-        }
-        let needs_wheels = !matches!(mode, ModeId::Standby | ModeId::RateDamping);
-        let damping_ok =
-            config.rate_damping.bdot.is_some() || (config.rate_damping.wheel_gain.is_some() && actuators.has_wheels());
-        if (needs_wheels && !actuators.has_wheels()) || (mode == ModeId::RateDamping && !damping_ok) {
+        let supported = match mode {
+            ModeId::Standby => true,
+            ModeId::RateDamping => {
+                config.rate_damping.bdot.is_some() || (config.rate_damping.wheel_gain.is_some() && attitude)
+            }
+            ModeId::ApogeeBoost => engine,
+            ModeId::WheelRunUp | ModeId::StationKeeping | ModeId::Normal => {
+                config.momentum_wheel.is_some() && thrusters
+            }
+            ModeId::SpinUp | ModeId::Despin | ModeId::Denutation => spin,
+            ModeId::SpinDeltaV => spin && engine,
+            ModeId::SpinPrecession => spin && config.spin.is_some_and(|s| s.precession.is_some()),
+            _ => attitude,
+        };
+        if !supported {
             return Err(ConfigError::new(mode.name(), Problem::Unsupported));
         }
     }
@@ -478,8 +497,9 @@ fn check_modes_supported(config: &FswConfig, actuators: &Actuators) -> Result<()
 
 /// Measured wheel speeds [rad/s] (0 where invalid) and whether a fitted wheel's
 /// tachometer was invalid.
-fn wheel_speeds(checked: &CheckedFrame, count: usize) -> ([f64; MAX_WHEELS], bool) {
+/// `fitted` marks the slots in use.
+fn wheel_speeds(checked: &CheckedFrame, fitted: impl Fn(usize) -> bool) -> ([f64; MAX_WHEELS], bool) {
     let r = &checked.frame.wheel_speed;
     let speeds = core::array::from_fn(|i| r.get(i).filter(|w| w.valid).map_or(0.0, |w| w.value));
-    (speeds, r.iter().take(count).any(|w| !w.valid))
+    (speeds, r.iter().enumerate().any(|(i, w)| fitted(i) && !w.valid))
 }

@@ -2,24 +2,34 @@
 
 mod actuators;
 mod attitude_determination;
+mod bias_modes;
+mod burn;
 mod commands;
 mod config;
 mod example_config;
 mod executive;
 mod input_check;
+mod mission_config;
+mod mode_laws;
 mod sensor_frame;
+mod spin_modes;
 mod telecommand;
 mod telemetry;
+mod thruster_chain;
 
 pub use actuators::Actuators;
 pub use attitude_determination::{AttitudeDetermination, UpdatesUsed};
+pub use bias_modes::{BiasCommand, BiasLoops};
+pub use burn::{BurnMonitor, BurnStatus};
 pub use commands::Commands;
 pub use config::{
-    EstimatorConfig, FswConfig, PointingConfig, RateDampingConfig, SlewLimits, SunPointingConfig, UnloadingConfig,
-    WheelsConfig,
+    EngineConfig, EstimatorConfig, FswConfig, MomentumWheelConfig, PointingConfig, PrecessionSetup, RateDampingConfig,
+    SlewLimits, SpinConfig, SunPointingConfig, ThrustersConfig, UnloadingConfig, WheelsConfig,
 };
 pub use executive::{ActiveParameters, Fsw, MAX_TELECOMMANDS_PER_STEP};
 pub use input_check::{CheckedFrame, InputLimits, check_frame};
 pub use sensor_frame::{EarthAngles, Navigation, Reading, SensorFrame};
+pub use spin_modes::{SpinCommand, SpinControl, spin_geometry};
 pub use telecommand::{ParameterTable, Telecommand};
 pub use telemetry::{StepOutput, Telemetry};
+pub use thruster_chain::{Modulation, ThrusterChain};

@@ -12,6 +12,14 @@ pub enum ParameterTable {
     /// Sun-sensor bias to subtract from the measured sun direction, body axes
     /// (small-angle rotation vector) [rad].
     SunSensorBias(Vector3),
+    /// Delta-V [m/s] and duration limit [s] of the next apogee burn (the ground loads
+    /// each boost of Table 1.1 events 13-30).
+    ApogeeBurn {
+        /// Velocity increment [m/s].
+        delta_v: f64,
+        /// Longest burn [s].
+        max_duration: f64,
+    },
     /// Closed-loop natural frequency [rad/s] and damping ratio of the attitude law of
     /// the three-axis pointing modes; gains follow from Sidi Eq. 7.6.7.
     PointingBandwidth {

@@ -1,6 +1,6 @@
 //! The fixed-size telemetry record of one FSW cycle.
 
-use super::{Commands, UpdatesUsed};
+use super::{BurnStatus, Commands, UpdatesUsed};
 use crate::Vector3;
 use crate::attitude::Quaternion;
 use crate::capacity::MAX_WHEELS;
@@ -41,8 +41,11 @@ pub struct Telemetry {
     pub law: LawOutput,
     /// Body torque requested from the actuators [N·m].
     pub torque_command: Vector3,
-    /// Wheel momentum from the tachometers [N·m·s].
+    /// Wheel momentum from the tachometers [N·m·s] (reaction wheels and the momentum
+    /// wheel).
     pub wheel_momentum: [f64; MAX_WHEELS],
+    /// The apogee burn: delta-V delivered and commanded, time, on-board mass.
+    pub burn: BurnStatus,
     /// Faults active this cycle.
     pub faults: FaultFlags,
     /// Events raised this cycle.

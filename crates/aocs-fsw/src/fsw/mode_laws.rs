@@ -1,0 +1,338 @@
+//! The control configuration of each mode: which estimate, target, law and actuators
+//! are in charge (Sidi §1.2, Table 1.1 for the geostationary sequence; Ch. 6 for the
+//! spinning modes; Ch. 7 for the three-axis modes).
+
+use super::executive::{Control, Route};
+use super::thruster_chain::Modulation;
+use super::{CheckedFrame, Fsw};
+use crate::Vector3;
+use crate::capacity::MAX_WHEELS;
+use crate::guidance::{GuidanceInput, PointingTarget, SlewProfile, SlewProfileConfig, orbit_frame};
+use crate::laws::{LawOutput, LawStatus};
+use crate::modes::{FaultFlags, GuardInputs, ModeId};
+
+impl Fsw {
+    /// The control of `mode` this cycle (`dt` [s] advances guidance clocks and filters;
+    /// `h_wheels` is the wheel momentum in body axes [N·m·s]).
+    pub(super) fn control(&mut self, mode: ModeId, checked: &CheckedFrame, dt: f64, h_wheels: &Vector3) -> Control {
+        let sun_modes = matches!(mode, ModeId::SunAcquisition | ModeId::SunPointing | ModeId::Safe);
+        let searching =
+            mode == ModeId::GyroCalibration && !self.estimator.initialised() && self.config.fitted_sensors.earth;
+        match mode {
+            ModeId::Standby => Control::idle(),
+            ModeId::RateDamping => self.rate_damping(checked),
+            _ if (sun_modes && self.sun_direct) || searching => self.sun_vector(mode, checked),
+            ModeId::ApogeeBoost => {
+                let mut c = self.three_axis(mode, checked, dt, h_wheels);
+                c.engine_on = self.burn.is_some_and(|b| !b.complete());
+                c
+            }
+            ModeId::WheelRunUp => {
+                let mut c = self.three_axis(mode, checked, dt, h_wheels);
+                c.wheel_torque = self
+                    .momentum_wheel_speed(checked)
+                    .zip(self.bias.as_ref())
+                    .map(|(w, b)| b.run_up(w, self.config.period));
+                c
+            }
+            ModeId::StationKeeping | ModeId::Normal => self.bias_control(checked, dt),
+            ModeId::SpinUp | ModeId::SpinDeltaV | ModeId::Despin | ModeId::Denutation => self.spin_control(mode),
+            ModeId::SpinPrecession => self.precession(checked),
+            _ => self.three_axis(mode, checked, dt, h_wheels),
+        }
+    }
+
+    /// The route of a three-axis torque: the reaction wheels if fitted, else the
+    /// thrusters through their PWPF.
+    fn attitude_route(&self) -> Route {
+        if self.actuators.has_wheels() || self.thrusters.is_none() {
+            Route::Wheels
+        } else {
+            Route::Thrusters(Modulation::Attitude)
+        }
+    }
+
+    /// Rate damping: B-dot with the torquers, and `T = -K_d ω` by the wheels or, without
+    /// them, the thrusters.
+    fn rate_damping(&mut self, checked: &CheckedFrame) -> Control {
+        let f = &checked.frame;
+        let rate = self.estimator.rate();
+        let dipole = match (&mut self.bdot, f.magnetometer.valid) {
+            (Some(b), true) => b.step(&f.magnetometer.value, checked.dt).dipole,
+            _ => Vector3::zeros(),
+        };
+        let torque = self.config.rate_damping.wheel_gain.map_or(Vector3::zeros(), |k| -k.component_mul(&rate));
+        let law = LawOutput { relative_rate: rate, derivative: torque, torque, scale: 1.0, ..Default::default() };
+        let mut c = Control::torque(torque, law, self.attitude_route());
+        c.dipole = dipole;
+        c
+    }
+
+    /// Guidance and the quaternion law with gyroscopic decoupling, on the attitude route.
+    fn three_axis(&mut self, mode: ModeId, checked: &CheckedFrame, dt: f64, h_wheels: &Vector3) -> Control {
+        let mut c = self.pointing(mode, checked, dt);
+        c.torque += self.gyroscopic_torque(h_wheels);
+        c.route = self.attitude_route();
+        c
+    }
+
+    /// Gyroscopic decoupling `ω × (I ω + h_w)` [N·m]: the coupling terms of Euler's
+    /// equation with wheels (Sidi §4.8, Eq. 4.8.14), cancelled so that each axis of the
+    /// law sees the double integrator it was designed for (large rates in slews, and
+    /// the wheels' stored momentum).
+    fn gyroscopic_torque(&self, h_wheels: &Vector3) -> Vector3 {
+        let w = self.estimator.rate();
+        let h = self.config.inertia.component_mul(&w) + h_wheels;
+        let t = w.cross(&h);
+        if t.iter().all(|x| x.is_finite()) { t } else { Vector3::zeros() }
+    }
+
+    /// Guidance for `mode` and the quaternion law (Sidi Eq. 7.2.15) to its reference.
+    fn pointing(&mut self, mode: ModeId, checked: &CheckedFrame, dt: f64) -> Control {
+        if self.guided_mode != Some(mode) {
+            self.enter_guidance(mode);
+        }
+        let f = &checked.frame;
+        let nav = f.navigation.value;
+        let sun_seen = (f.sun.valid || f.coarse_sun.valid) && f.navigation.valid;
+        let input = GuidanceInput {
+            attitude: self.estimator.attitude(),
+            position: nav.position,
+            velocity: nav.velocity,
+            sun: sun_seen.then_some(nav.sun_direction),
+        };
+        let reference = self.guidance.step(&input, dt).reference;
+        let law = if self.estimator.initialised() {
+            self.law.step(&self.estimator.attitude(), &reference.attitude, &reference.rate_input(self.estimator.rate()))
+        } else {
+            // No absolute attitude yet: damp the rates only.
+            let kd = self.law.config().gains.kd;
+            let torque = -kd.component_mul(&self.estimator.rate());
+            LawOutput {
+                error_angle: core::f64::consts::PI,
+                relative_rate: self.estimator.rate(),
+                derivative: torque,
+                torque,
+                scale: 1.0,
+                status: LawStatus::Nominal,
+                ..Default::default()
+            }
+        };
+        let mut c = Control::torque(law.torque, law, Route::Wheels);
+        c.reference = Some(reference);
+        c
+    }
+
+    /// Sets the guidance target of `mode` on entry.
+    fn enter_guidance(&mut self, mode: ModeId) {
+        let sp = self.config.sun_pointing;
+        let target = match mode {
+            ModeId::SunAcquisition => PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: 0.0 },
+            // Gyro calibration against the sun and earth sensors (Table 1.1 events 9-10):
+            // the sun on its axis and the earth as near +Z_B (the earth sensor's
+            // boresight) as the geometry allows.
+            ModeId::GyroCalibration if self.config.fitted_sensors.earth => {
+                PointingTarget::SunAndNadir { sun_axis: sp.body_axis, nadir_axis: Vector3::z() }
+            }
+            ModeId::SunPointing | ModeId::GyroCalibration => {
+                PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: sp.roll_rate }
+            }
+            ModeId::Safe => match sp.search_rate.try_normalize(1e-12) {
+                Some(axis) => PointingTarget::SunSafe {
+                    sun_axis: sp.body_axis,
+                    search_axis: axis,
+                    search_rate: sp.search_rate.norm(),
+                },
+                None => PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: 0.0 },
+            },
+            // The apogee-boost attitude is the earth-acquisition one (+Z_B to the earth,
+            // Table 1.1 event 11); GEO acquisition and the wheel run-up hold the orbit frame.
+            ModeId::EarthAcquisition | ModeId::GeoEarthAcquisition | ModeId::ApogeeBoost | ModeId::WheelRunUp => {
+                PointingTarget::Nadir
+            }
+            ModeId::Slew => {
+                let limits = self.config.slew;
+                let plan = SlewProfile::try_new(SlewProfileConfig {
+                    start: self.estimator.attitude(),
+                    end: self.target,
+                    max_rate: limits.max_rate,
+                    max_acceleration: limits.max_acceleration,
+                });
+                match plan {
+                    Ok(p) => PointingTarget::Slew(p),
+                    Err(_) => PointingTarget::Inertial { attitude: self.target },
+                }
+            }
+            _ => PointingTarget::Inertial { attitude: self.target },
+        };
+        // Every target above is built from validated configuration; on the impossible
+        // failure the previous target stays.
+        let _ = self.guidance.set_target(target);
+        self.guided_mode = Some(mode);
+    }
+
+    /// Sun acquisition on the sun sensor alone, before any attitude fix (Sidi §1.2: the
+    /// −X_B axis to the sun after separation). With `b` the body axis and `s` the
+    /// measured sun direction, body axes, the error rotation is about `b × s` by the
+    /// angle between them, and the rate is referred to the roll about the sun line:
+    /// `T = K ∘ e + K_d ∘ (ω_ref − ω)`, `ω_ref = roll_rate s` (`sun_pointing` and the
+    /// earth search of gyro calibration), or the search rate while the sun is not seen.
+    fn sun_vector(&mut self, mode: ModeId, checked: &CheckedFrame) -> Control {
+        let f = &checked.frame;
+        let sp = self.config.sun_pointing;
+        let rate = self.estimator.rate();
+        let sun = if f.sun.valid { Some(f.sun.value) } else { f.coarse_sun.valid.then_some(f.coarse_sun.value) };
+        let b = sp.body_axis.try_normalize(0.0).unwrap_or(-Vector3::x());
+        let (error, angle, reference_rate) = match sun {
+            Some(s) => {
+                let angle = libm::acos(b.dot(&s).clamp(-1.0, 1.0));
+                let axis = b.cross(&s).try_normalize(1e-9).unwrap_or_else(|| perpendicular(&b));
+                let roll = if mode == ModeId::SunAcquisition { 0.0 } else { sp.roll_rate };
+                (axis * angle, angle, s * roll)
+            }
+            None => (Vector3::zeros(), core::f64::consts::PI, sp.search_rate),
+        };
+        let gains = self.law.config().gains;
+        let relative_rate = rate - reference_rate;
+        let proportional = gains.k.component_mul(&error);
+        let derivative = -gains.kd.component_mul(&relative_rate);
+        let unsaturated = proportional + derivative;
+        let limit = self.config.pointing.torque_limit;
+        let scale = unsaturated
+            .iter()
+            .zip(limit.iter())
+            .fold(1.0_f64, |s, (t, l)| if libm::fabs(*t) > *l { s.min(*l / libm::fabs(*t)) } else { s });
+        let torque = unsaturated * scale;
+        let law = LawOutput {
+            error,
+            error_angle: angle,
+            relative_rate,
+            proportional,
+            derivative,
+            unsaturated,
+            scale,
+            torque,
+            status: if scale < 1.0 { LawStatus::Saturated } else { LawStatus::Nominal },
+            ..Default::default()
+        };
+        Control::torque(torque, law, self.attitude_route())
+    }
+
+    /// The measured momentum-wheel speed [rad/s], if the wheel and its tachometer are valid.
+    fn momentum_wheel_speed(&self, checked: &CheckedFrame) -> Option<f64> {
+        let w = self.config.momentum_wheel.as_ref()?;
+        checked.frame.wheel_speed.get(w.index).filter(|r| r.valid).map(|r| r.value)
+    }
+
+    /// `station_keeping` and `normal`: pitch by the wheel, roll/yaw by WHECON and the
+    /// dumping pulses through the integrating modulators. The guards see the earth-sensor
+    /// roll and pitch (the last valid ones during an outage) and the rate relative to
+    /// the orbit frame.
+    fn bias_control(&mut self, checked: &CheckedFrame, dt: f64) -> Control {
+        let f = &checked.frame;
+        let speed = self.momentum_wheel_speed(checked).unwrap_or(0.0);
+        let earth = f.earth.valid.then_some(&f.earth.value);
+        let command = self.bias.as_mut().map(|b| b.step(earth, speed, dt)).unwrap_or_default();
+        let angles = self.last_earth.unwrap_or_default();
+        let error = Vector3::new(angles.roll, angles.pitch, 0.0);
+        let orbit_rate = orbit_frame(&f.navigation.value.position, &f.navigation.value.velocity)
+            .filter(|_| f.navigation.valid)
+            .map_or(Vector3::zeros(), |r| r.rate);
+        let law = LawOutput {
+            error,
+            error_angle: libm::hypot(angles.roll, angles.pitch),
+            relative_rate: self.estimator.rate() - orbit_rate,
+            torque: command.thruster_torque,
+            unsaturated: command.thruster_torque,
+            scale: 1.0,
+            ..Default::default()
+        };
+        let mut c = Control::torque(command.thruster_torque, law, Route::Thrusters(Modulation::Bias));
+        c.wheel_torque = Some(command.wheel_torque);
+        c
+    }
+
+    /// The spin-up, spinning burn, despin and denutation laws through the thrusters.
+    fn spin_control(&mut self, mode: ModeId) -> Control {
+        let rate = self.estimator.rate();
+        let Some(s) = self.spin.as_mut() else { return Control::idle() };
+        let command = match mode {
+            ModeId::SpinUp => s.spin_up(&rate),
+            ModeId::SpinDeltaV => s.delta_v(&rate),
+            ModeId::Despin => s.despin(&rate),
+            _ => s.denutate(&rate),
+        };
+        let law = LawOutput {
+            relative_rate: command.relative_rate,
+            torque: command.torque,
+            unsaturated: command.torque,
+            scale: 1.0,
+            ..Default::default()
+        };
+        let mut c = Control::torque(command.torque, law, Route::Thrusters(Modulation::Direct));
+        c.engine_on = mode == ModeId::SpinDeltaV && self.burn.is_some_and(|b| !b.complete());
+        c
+    }
+
+    /// The precession kicks of the plan made on entry.
+    fn precession(&mut self, checked: &CheckedFrame) -> Control {
+        let attitude = self.estimator.attitude();
+        let sun = checked.frame.navigation.value.sun_direction;
+        let rate = self.estimator.rate();
+        let Some(s) = self.spin.as_mut() else { return Control::idle() };
+        let jets = s.precession_step(&attitude, &sun, self.config.period);
+        let spin_rate = self.config.spin.map_or(0.0, |c| c.spin_rate);
+        let law = LawOutput {
+            relative_rate: Vector3::new(rate.x, rate.y, rate.z - spin_rate),
+            scale: 1.0,
+            ..Default::default()
+        };
+        let mut c = Control::torque(Vector3::zeros(), law, Route::None);
+        c.jets = Some(jets);
+        c
+    }
+
+    pub(super) fn guard_inputs(
+        &self,
+        now: f64,
+        control: &Control,
+        checked: &CheckedFrame,
+        faults: FaultFlags,
+        speeds: &[f64; MAX_WHEELS],
+    ) -> GuardInputs {
+        let mode = self.manager.mode();
+        let rate = match mode {
+            ModeId::Standby => self.estimator.rate().norm(),
+            _ => control.law.relative_rate.norm(),
+        };
+        // A slew is judged against its end attitude, not the moving profile reference.
+        let attitude_error = match mode {
+            ModeId::Slew => self.estimator.attitude().error_to(&self.target).angle(),
+            _ => control.law.error_angle,
+        };
+        let wheel_momentum_fraction = match (&self.bias, &self.config.momentum_wheel) {
+            (Some(b), Some(w)) => b.fraction(speeds.get(w.index).copied().unwrap_or(0.0)),
+            _ => 0.0,
+        };
+        let burn_complete = match mode {
+            ModeId::ApogeeBoost | ModeId::SpinDeltaV => self.burn.is_some_and(|b| b.complete()),
+            ModeId::SpinPrecession => self.spin.is_some_and(|s| s.precession_complete()),
+            _ => false,
+        };
+        GuardInputs {
+            time: now,
+            attitude_error,
+            rate,
+            sensors: checked.status(),
+            wheel_momentum_fraction,
+            burn_complete,
+            faults,
+        }
+    }
+}
+
+/// A unit vector perpendicular to the unit vector `v`.
+fn perpendicular(v: &Vector3) -> Vector3 {
+    let trial = if libm::fabs(v.x) < 0.9 { Vector3::x() } else { Vector3::y() };
+    v.cross(&trial).try_normalize(0.0).unwrap_or(Vector3::z())
+}
