@@ -7,6 +7,7 @@ mod burn;
 mod commands;
 mod config;
 mod example_config;
+mod example_geo;
 mod executive;
 mod input_check;
 mod mission_config;
@@ -26,6 +27,7 @@ pub use config::{
     EngineConfig, EstimatorConfig, FswConfig, MomentumWheelConfig, PointingConfig, PrecessionSetup, RateDampingConfig,
     SlewLimits, SpinConfig, SunPointingConfig, ThrustersConfig, UnloadingConfig, WheelsConfig,
 };
+pub use example_geo::six_thruster_set;
 pub use executive::{ActiveParameters, Fsw, MAX_TELECOMMANDS_PER_STEP};
 pub use input_check::{CheckedFrame, InputLimits, check_frame};
 pub use sensor_frame::{EarthAngles, Navigation, Reading, SensorFrame};

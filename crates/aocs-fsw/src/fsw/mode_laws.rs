@@ -173,10 +173,12 @@ impl Fsw {
 
     /// Sun acquisition on the sun sensor alone, before any attitude fix (Sidi §1.2: the
     /// −X_B axis to the sun after separation). With `b` the body axis and `s` the
-    /// measured sun direction, body axes, the error rotation is about `b × s` by the
-    /// angle between them, and the rate is referred to the roll about the sun line:
-    /// `T = K ∘ e + K_d ∘ (ω_ref − ω)`, `ω_ref = roll_rate s` (`sun_pointing` and the
-    /// earth search of gyro calibration), or the search rate while the sun is not seen.
+    /// measured sun direction, body axes, the error rotation `e` is about `b × s` by the
+    /// angle between them. The law is the PD of the pointing gains written as a rate
+    /// loop with the approach rate limited to the slew rate limit:
+    /// `T = K_d ∘ (sat(K/K_d ∘ e) + ω_ref − ω)`, with `ω_ref = roll_rate s` (the roll about
+    /// the sun line of `sun_pointing` and of the earth search of gyro calibration), or
+    /// the search rate while the sun is not seen.
     fn sun_vector(&mut self, mode: ModeId, checked: &CheckedFrame) -> Control {
         let f = &checked.frame;
         let sp = self.config.sun_pointing;
@@ -193,8 +195,11 @@ impl Fsw {
             None => (Vector3::zeros(), core::f64::consts::PI, sp.search_rate),
         };
         let gains = self.law.config().gains;
+        let approach = gains.k.component_mul(&error).zip_map(&gains.kd, |ke, kd| if kd > 0.0 { ke / kd } else { 0.0 });
+        let max_rate = self.config.slew.max_rate;
+        let approach = if approach.norm() > max_rate { approach * (max_rate / approach.norm()) } else { approach };
         let relative_rate = rate - reference_rate;
-        let proportional = gains.k.component_mul(&error);
+        let proportional = gains.kd.component_mul(&approach);
         let derivative = -gains.kd.component_mul(&relative_rate);
         let unsaturated = proportional + derivative;
         let limit = self.config.pointing.torque_limit;
