@@ -128,11 +128,11 @@ impl Fsw {
         let sp = self.config.sun_pointing;
         let target = match mode {
             ModeId::SunAcquisition => PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: 0.0 },
-            // Gyro calibration against the sun and earth sensors (Table 1.1 events 9-10):
-            // the sun on its axis and the earth as near +Z_B (the earth sensor's
-            // boresight) as the geometry allows.
+            // Gyro calibration against the earth and sun sensors (Table 1.1 events 9-10):
+            // the earth on +Z_B (the earth sensor's boresight) and the sun as near its
+            // axis as the geometry allows.
             ModeId::GyroCalibration if self.config.fitted_sensors.earth => {
-                PointingTarget::SunAndNadir { sun_axis: sp.body_axis, nadir_axis: Vector3::z() }
+                PointingTarget::NadirAndSun { nadir_axis: Vector3::z(), sun_axis: sp.body_axis }
             }
             ModeId::SunPointing | ModeId::GyroCalibration => {
                 PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: sp.roll_rate }

@@ -49,15 +49,16 @@ pub enum PointingTarget {
         /// Inertial direction for `secondary_body_axis` (not parallel to `direction`).
         secondary_direction: Vector3,
     },
-    /// A body axis on the sun and a second body axis as close as possible to nadir,
-    /// recomputed each step from the sun direction and the position (the attitude of
-    /// gyro calibration against the sun and earth sensors, Sidi Table 1.1 events 9-10).
-    SunAndNadir {
-        /// Body axis to point exactly at the sun (normalised on construction).
-        sun_axis: Vector3,
-        /// Body axis to align as well as possible with nadir (normalised on construction,
-        /// not parallel to `sun_axis`).
+    /// A body axis on nadir and a second body axis as close as possible to the sun,
+    /// recomputed each step from the position and the sun direction (the attitude of
+    /// gyro calibration against the earth and sun sensors, Sidi Table 1.1 events 9-10:
+    /// the earth sensor on the earth and the sun in the sun sensors' field).
+    NadirAndSun {
+        /// Body axis to point exactly at nadir (normalised on construction).
         nadir_axis: Vector3,
+        /// Body axis to align as well as possible with the sun (normalised on
+        /// construction, not parallel to `nadir_axis`).
+        sun_axis: Vector3,
     },
     /// A rest-to-rest eigen-axis slew, timed from the moment the target is set.
     Slew(SlewProfile),
@@ -185,12 +186,11 @@ impl Guidance {
                 triad(&body_axis, &secondary_body_axis, &direction, &secondary_direction)
                     .map(|q| (Reference::fixed(q), GuidanceStatus::Valid))
             }
-            PointingTarget::SunAndNadir { sun_axis, nadir_axis } => {
+            PointingTarget::NadirAndSun { nadir_axis, sun_axis } => {
                 let nadir = (-input.position).try_normalize(1.0);
-                input
-                    .sun
-                    .zip(nadir)
-                    .and_then(|(sun, nadir)| triad(&sun_axis, &nadir_axis, &sun, &nadir))
+                nadir
+                    .zip(input.sun)
+                    .and_then(|(nadir, sun)| triad(&nadir_axis, &sun_axis, &nadir, &sun))
                     .map(|q| (Reference::fixed(q), GuidanceStatus::Valid))
             }
             PointingTarget::Slew(profile) => Some((profile.sample(self.elapsed), GuidanceStatus::Valid)),
@@ -266,12 +266,12 @@ fn validated(target: PointingTarget) -> Result<PointingTarget, ConfigError> {
             }
             t
         }
-        PointingTarget::SunAndNadir { sun_axis, nadir_axis } => {
-            let (sun_axis, nadir_axis) = (unit("sun_axis", &sun_axis)?, unit("nadir_axis", &nadir_axis)?);
+        PointingTarget::NadirAndSun { nadir_axis, sun_axis } => {
+            let (nadir_axis, sun_axis) = (unit("nadir_axis", &nadir_axis)?, unit("sun_axis", &sun_axis)?);
             if sun_axis.cross(&nadir_axis).norm() < 1e-6 {
-                return Err(ConfigError::new("nadir_axis", Problem::Singular));
+                return Err(ConfigError::new("sun_axis", Problem::Singular));
             }
-            PointingTarget::SunAndNadir { sun_axis, nadir_axis }
+            PointingTarget::NadirAndSun { nadir_axis, sun_axis }
         }
         PointingTarget::Slew(profile) => PointingTarget::Slew(profile),
     })
@@ -322,19 +322,19 @@ mod tests {
     }
 
     #[test]
-    fn sun_and_nadir_points_the_sun_axis_exactly_and_the_nadir_axis_closest() {
-        let mut g = guidance(PointingTarget::SunAndNadir { sun_axis: -Vector3::x(), nadir_axis: Vector3::z() });
+    fn nadir_and_sun_points_the_nadir_axis_exactly_and_the_sun_axis_closest() {
+        let mut g = guidance(PointingTarget::NadirAndSun { nadir_axis: Vector3::z(), sun_axis: -Vector3::x() });
         let input = circular();
         let q = g.step(&input, 0.1).reference.attitude;
         let sun = input.sun.unwrap().normalize();
         let nadir = -input.position.normalize();
-        assert!((q.ref_to_body(&sun) + Vector3::x()).amax() < 1e-12);
-        // Nadir lies in the body X-Z plane, on the +Z side: as close to +Z_B as allowed.
-        let n = q.ref_to_body(&nadir);
-        assert!(n.y.abs() < 1e-12 && n.z > 0.0);
-        assert!((n.z - (1.0 - sun.dot(&nadir).powi(2)).sqrt()).abs() < 1e-12);
-        let parallel = PointingTarget::SunAndNadir { sun_axis: Vector3::x(), nadir_axis: -Vector3::x() };
-        assert_eq!(Guidance::try_new(GuidanceConfig { target: parallel }).unwrap_err().parameter, "nadir_axis");
+        assert!((q.ref_to_body(&nadir) - Vector3::z()).amax() < 1e-12);
+        // The sun lies in the body X-Z plane, on the -X side: as close to -X_B as allowed.
+        let s = q.ref_to_body(&sun);
+        assert!(s.y.abs() < 1e-12 && s.x < 0.0);
+        assert!((-s.x - (1.0 - sun.dot(&nadir).powi(2)).sqrt()).abs() < 1e-12);
+        let parallel = PointingTarget::NadirAndSun { nadir_axis: Vector3::x(), sun_axis: -Vector3::x() };
+        assert_eq!(Guidance::try_new(GuidanceConfig { target: parallel }).unwrap_err().parameter, "sun_axis");
     }
 
     #[test]

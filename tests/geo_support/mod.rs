@@ -1,0 +1,311 @@
+//! Closed loop of `FswConfig::example_geo()` against the full `aocs_plant::Plant`: the
+//! bus conversions (plant sensor outputs -> `SensorFrame`, `Commands` -> plant inputs),
+//! the GTO geometry of the tests, and the compression of pure coasting.
+//!
+//! Plant: rigid body (1800, 1000, 2000) kg·m² with a 0.07 kg·m² momentum wheel on
+//! +Y_B; two-body Cowell orbit with the mass falling with the propellant; the six 10 N
+//! thrusters of the FSW layout; a 420 N engine along +X_B applied 1 m behind the centre
+//! of mass, misaligned so that the thrust line gives 1 N·m; a rate gyro with a constant
+//! bias (no rate random walk, so that the truth bias is known), a fine sun sensor on
+//! −X_B, six coarse sun sensors on ±X, ±Y, ±Z, an earth sensor on +Z_B with 0.03° noise
+//! and a wheel tachometer. No environment torques.
+
+#![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
+
+use aocs::fsw::attitude::Quaternion;
+use aocs::fsw::estimation::angles_from_nadir;
+use aocs::fsw::fsw::{Fsw, FswConfig, Navigation, Reading, SensorFrame, StepOutput, Telecommand};
+use aocs::plant::dynamics::{RigidBodyConfig, WheelConfig, to_scalar_last};
+use aocs::plant::environment::EngineConfig;
+use aocs::plant::orbit::{CentralBody, CowellConfig, Elements, OrbitState, Perturbations, propagate_two_body};
+use aocs::plant::plant::{ActuatorInputs, EnvironmentConfig, PlantEngineConfig, SensorSuiteConfig, ThrusterConfig};
+use aocs::plant::sensors::{
+    ChannelConfig, CoarseSunSensorConfig, EarthSensorConfig, FineSunSensorConfig, RateGyroConfig, WheelTachometerConfig,
+};
+use aocs::plant::{Plant, PlantConfig};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
+
+pub const DEG: f64 = std::f64::consts::PI / 180.0;
+pub const MU: f64 = CentralBody::SIDI.mu;
+/// GTO radii [m]: 200 km perigee, geostationary apogee (Sidi §1.2.2).
+pub const PERIGEE: f64 = 6_578_140.0;
+pub const APOGEE: f64 = 42_164_000.0;
+/// Epoch of the tests [s since J2000]: near the March equinox.
+pub const EPOCH: f64 = 79.0 * 86_400.0;
+/// Truth gyro bias [rad/s]: (2, −3, 1.5) °/h.
+pub fn gyro_bias() -> Vector3<f64> {
+    Vector3::new(2.0, -3.0, 1.5) * DEG / 3600.0
+}
+/// Engine misalignment giving 1 N·m about the centre of mass at a 1 m offset [rad].
+pub fn engine_misalignment() -> f64 {
+    (1.0f64 / 420.0).asin()
+}
+
+/// The spacecraft state carried across a compressed coast.
+#[derive(Clone, Copy)]
+pub struct Carried {
+    pub attitude: UnitQuaternion<f64>,
+    pub rate: Vector3<f64>,
+    pub wheel_speed: f64,
+    pub mass: f64,
+}
+
+/// The closed loop.
+pub struct GeoSim {
+    pub plant: Plant,
+    pub fsw: Fsw,
+    pub config: FswConfig,
+    /// On-board time [s] (0 at separation; continuous across compressions).
+    pub t: f64,
+    pub dt: f64,
+    /// Epoch of on-board time 0 [s since J2000].
+    pub epoch0: f64,
+    pub segment: u64,
+    /// The earth sensor is masked invalid (forced fault).
+    pub earth_failed: bool,
+    pub last: Option<StepOutput>,
+}
+
+/// Perigee direction of the test GTO: equatorial, with the apogee velocity pointing away
+/// from the sun, so that at apogee the orbit frame has the sun on −X_B and nadir ⟂ sun.
+pub fn perigee_direction() -> Vector3<f64> {
+    let sun = aocs::plant::ephemeris::sun_direction(EPOCH);
+    sun.cross(&Vector3::z()).normalize()
+}
+
+/// Equatorial orbit with radii `rp`, `ra` [m], perigee along [`perigee_direction`], at
+/// mean anomaly `m` [rad].
+pub fn orbit(rp: f64, ra: f64, m: f64) -> OrbitState {
+    let p = perigee_direction();
+    let elements = Elements {
+        semi_major_axis: 0.5 * (rp + ra),
+        eccentricity: (ra - rp) / (ra + rp),
+        inclination: 0.0,
+        raan: 0.0,
+        arg_perigee: p.y.atan2(p.x),
+        mean_anomaly: m,
+    };
+    Elements::try_new(elements).unwrap().to_state(MU)
+}
+
+/// Time to the next apogee passage from `state` [s] (two-body).
+/// (Eccentric anomaly from `e cos E = 1 − r/a`, `e sin E = r·v/√(μa)`.)
+pub fn time_to_apogee(state: &OrbitState) -> f64 {
+    let r = state.position.norm();
+    let a = 1.0 / (2.0 / r - state.velocity.norm_squared() / MU);
+    let (ec, es) = (1.0 - r / a, state.position.dot(&state.velocity) / (MU * a).sqrt());
+    let m = es.atan2(ec) - es;
+    let n = (MU / a.powi(3)).sqrt();
+    (std::f64::consts::PI - m).rem_euclid(2.0 * std::f64::consts::PI) / n
+}
+
+fn plant_config(config: &FswConfig, orbit: OrbitState, epoch: f64, carried: Carried, seed: u64) -> PlantConfig {
+    let fsw_thrusters = config.thrusters.unwrap().set;
+    let thrusters = fsw_thrusters
+        .thrusters
+        .iter()
+        .take(fsw_thrusters.count)
+        .map(|t| ThrusterConfig {
+            position_body: Vector3::new(t.position.x, t.position.y, t.position.z),
+            direction_body: Vector3::new(t.direction.x, t.direction.y, t.direction.z),
+            force: t.force,
+            isp: 235.0,
+        })
+        .collect();
+    let wheel = config.momentum_wheel.unwrap();
+    let fine_sun = FineSunSensorConfig {
+        // Boresight +Z_S along −X_B.
+        sensor_from_body: Rotation3::from_matrix_unchecked(Matrix3::new(
+            0.0, 0.0, 1.0, //
+            0.0, 1.0, 0.0, //
+            -1.0, 0.0, 0.0,
+        )),
+        ..FineSunSensorConfig::default()
+    };
+    let coarse = [Vector3::x(), -Vector3::x(), Vector3::y(), -Vector3::y(), Vector3::z(), -Vector3::z()]
+        .into_iter()
+        .map(|normal| CoarseSunSensorConfig { normal, ..CoarseSunSensorConfig::default() })
+        .collect();
+    let earth_axis = ChannelConfig { noise: 0.03 * DEG, ..ChannelConfig::IDEAL };
+    PlantConfig {
+        body: RigidBodyConfig {
+            inertia: Matrix3::from_diagonal(&Vector3::new(config.inertia.x, config.inertia.y, config.inertia.z)),
+            wheels: vec![WheelConfig {
+                axis_body: Vector3::y(),
+                spin_inertia: wheel.inertia,
+                initial_speed: carried.wheel_speed,
+                max_motor_torque: Some(wheel.max_torque),
+            }],
+            initial_attitude: carried.attitude,
+            initial_rate: carried.rate,
+            ..RigidBodyConfig::default()
+        },
+        orbit: CowellConfig {
+            body: CentralBody::SIDI,
+            perturbations: Perturbations::default(),
+            epoch,
+            initial: orbit,
+            initial_mass: carried.mass,
+        },
+        mass_properties: None,
+        environment: EnvironmentConfig::default(),
+        thrusters,
+        torquers: vec![],
+        engine: Some(PlantEngineConfig {
+            engine: EngineConfig {
+                thrust: 420.0,
+                application_point_body: Vector3::new(-1.0, 0.0, 0.0),
+                nominal_direction_body: Vector3::x(),
+                misalignment_angle: engine_misalignment(),
+                misalignment_azimuth: 0.7,
+            },
+            isp: 320.0,
+        }),
+        sensors: SensorSuiteConfig {
+            rate_gyros: vec![RateGyroConfig {
+                initial_bias: gyro_bias(),
+                rate_random_walk: 0.0,
+                period: 0.1,
+                ..RateGyroConfig::default()
+            }],
+            coarse_sun_sensors: coarse,
+            fine_sun_sensors: vec![fine_sun],
+            earth_sensors: vec![EarthSensorConfig {
+                roll: earth_axis,
+                pitch: earth_axis,
+                period: 0.1,
+                ..EarthSensorConfig::default()
+            }],
+            tachometers: vec![WheelTachometerConfig::default()],
+            ..SensorSuiteConfig::default()
+        },
+        seed,
+        standard_gravity: 9.81,
+    }
+}
+
+impl GeoSim {
+    /// A loop starting at on-board time 0 in `orbit`.
+    pub fn new(config: FswConfig, orbit: OrbitState, carried: Carried) -> Self {
+        let plant = Plant::try_new(plant_config(&config, orbit, EPOCH, carried, 7)).unwrap();
+        Self {
+            plant,
+            fsw: Fsw::try_new(config).unwrap(),
+            config,
+            t: 0.0,
+            dt: config.period,
+            epoch0: EPOCH,
+            segment: 0,
+            earth_failed: false,
+            last: None,
+        }
+    }
+
+    /// The state carried across a compression.
+    pub fn carried(&self) -> Carried {
+        Carried {
+            attitude: self.plant.attitude(),
+            rate: self.plant.body_rate(),
+            wheel_speed: self.plant.wheel_speeds()[0],
+            mass: self.plant.mass(),
+        }
+    }
+
+    /// Compresses a coast: the orbit jumps to `orbit` (two-body), the attitude, rates,
+    /// wheel and mass are carried, the on-board clock runs on without a gap.
+    pub fn compress_to(&mut self, orbit: OrbitState) {
+        self.segment += 1;
+        let carried = self.carried();
+        let epoch = self.epoch0 + self.t;
+        self.plant = Plant::try_new(plant_config(&self.config, orbit, epoch, carried, 7 + self.segment)).unwrap();
+    }
+
+    /// Coasts the orbit by `dt` [s] (two-body) and compresses to it.
+    pub fn skip(&mut self, dt: f64) {
+        let next = propagate_two_body(&self.plant.orbit(), dt, MU).unwrap();
+        self.compress_to(next);
+    }
+
+    /// The sensor bus frame from the plant's outputs.
+    pub fn frame(&mut self) -> SensorFrame {
+        let s = self.plant.sense();
+        let truth = self.plant.sensor_truth();
+        let v = |x: Vector3<f64>| aocs::fsw::Vector3::new(x.x, x.y, x.z);
+        let g = &s.rate_gyros[0];
+        let mut frame =
+            SensorFrame { time: self.t, gyro: Reading { valid: g.valid, value: v(g.value) }, ..SensorFrame::default() };
+        let f = &s.fine_sun_sensors[0];
+        if f.valid {
+            // Sensor axes: s ∝ (tan α, tan β, 1); body = sensor_from_bodyᵀ s.
+            let s_s = Vector3::new(f.value.alpha.tan(), f.value.beta.tan(), 1.0).normalize();
+            frame.sun = Reading::valid(v(Vector3::new(-s_s.z, s_s.y, s_s.x)));
+        }
+        let c: Vec<f64> = s.coarse_sun_sensors.iter().map(|r| if r.valid { r.value } else { 0.0 }).collect();
+        let coarse = Vector3::new(c[0] - c[1], c[2] - c[3], c[4] - c[5]);
+        if s.coarse_sun_sensors.iter().any(|r| r.valid) && coarse.norm() > 0.1 {
+            frame.coarse_sun = Reading::valid(v(coarse.normalize()));
+        }
+        let e = &s.earth_sensors[0];
+        if e.valid && !self.earth_failed {
+            // The plant's (φ, θ) of n = (−sin θ, sin φ cos θ, cos φ cos θ) to the FSW's.
+            let (r, p) = (e.value.roll, e.value.pitch);
+            let n = aocs::fsw::Vector3::new(-p.sin(), r.sin() * p.cos(), r.cos() * p.cos());
+            frame.earth = Reading::valid(angles_from_nadir(&n));
+        }
+        let w = &s.tachometers[0];
+        frame.wheel_speed[0] = Reading { valid: w.valid, value: w.value };
+        frame.navigation = Reading::valid(Navigation {
+            position: v(truth.position),
+            velocity: v(self.plant.orbit().velocity),
+            sun_direction: v((truth.sun_position - truth.position).normalize()),
+            magnetic_field: aocs::fsw::Vector3::zeros(),
+        });
+        frame
+    }
+
+    /// One FSW cycle and one plant step.
+    pub fn step(&mut self, tcs: &[Telecommand]) -> StepOutput {
+        let frame = self.frame();
+        let out = self.fsw.step(&frame, tcs);
+        let c = &out.commands;
+        let inputs = ActuatorInputs {
+            wheel_torques: vec![c.wheel_torque[0]],
+            thruster_on_times: c.thruster_on_time[..6].to_vec(),
+            torquer_dipoles: vec![],
+            engine_on: c.engine_on,
+        };
+        self.plant.step(self.dt, &inputs);
+        self.t += self.dt;
+        self.last = Some(out);
+        out
+    }
+
+    /// True attitude in the FSW convention.
+    pub fn attitude(&self) -> Quaternion {
+        Quaternion { q: to_scalar_last(&self.plant.attitude()) }
+    }
+
+    /// Angle between −X_B and the sun [rad] (truth).
+    pub fn sun_error(&self) -> f64 {
+        let truth = self.plant.sensor_truth();
+        truth.sun_direction_body().angle(&-Vector3::x())
+    }
+
+    /// Angle between +Z_B and nadir [rad] (truth).
+    pub fn earth_error(&self) -> f64 {
+        self.plant.sensor_truth().nadir_body().angle(&Vector3::z())
+    }
+
+    /// Truth pointing error against the FSW's reference of the last step, per axis [rad].
+    pub fn truth_error(&self) -> aocs::fsw::Vector3 {
+        let target = self.last.unwrap().telemetry.target;
+        self.attitude().error_to(&target).vector() * 2.0
+    }
+
+    /// Truth roll and pitch of +Z_B relative to nadir [rad] (the FSW's earth angles).
+    pub fn roll_pitch(&self) -> (f64, f64) {
+        let n = self.plant.sensor_truth().nadir_body();
+        let a = angles_from_nadir(&aocs::fsw::Vector3::new(n.x, n.y, n.z));
+        (a.roll, a.pitch)
+    }
+}
