@@ -15,7 +15,7 @@ mod geo_support;
 use aocs::fsw::events::EventKind;
 use aocs::fsw::fsw::{FswConfig, StepOutput, Telecommand};
 use aocs::fsw::modes::ModeId;
-use geo_support::{APOGEE, Carried, DEG, GeoSim, PERIGEE, orbit};
+use geo_support::{APOGEE, Carried, DEG, GeoSim, PERIGEE, gto_arg_perigee, orbit, time_to_apogee};
 use nalgebra::{UnitQuaternion, Vector3};
 
 /// Mode transitions seen so far: (on-board time, to).
@@ -62,7 +62,8 @@ fn separation_to_cruise() -> (GeoSim, Log) {
         wheel_speed: 0.0,
         mass: 2500.0,
     };
-    let mut sim = GeoSim::new(FswConfig::example_geo(), orbit(PERIGEE, APOGEE, 0.0), carried);
+    let mut sim =
+        GeoSim::new(FswConfig::example_geo(), orbit(PERIGEE, APOGEE, gto_arg_perigee(PERIGEE, APOGEE), 0.0), carried);
     let mut log = Log::default();
     let mut sun_at = None;
     let mut roll_rates = Vec::new();
@@ -94,6 +95,86 @@ fn separation_to_cruise() -> (GeoSim, Log) {
     assert!(worst_sun < 2.0 * DEG, "sun error {worst_sun}");
     assert_eq!(sim.fsw.mode(), ModeId::SunPointing);
     (sim, log)
+}
+
+/// What one boost cycle measured.
+struct Boost {
+    bias_error: f64,
+    earth_error: f64,
+    delta_v: f64,
+    fsw_delta_v: f64,
+    max_error: f64,
+    burn_time: f64,
+}
+
+/// One apogee-boost cycle of Table 1.1 (events 9-15) around the next apogee T1: the
+/// cruise up to T1 − 265 min is compressed (pure coasting in sun pointing); then
+/// uncompressed: 15 min of cruise, gyro calibration by ground command at T1 − 250 min
+/// (90 min, ends automatically into earth acquisition at T1 − 160 min), the burn's
+/// delta-V loaded from the ground at T1 − 60 min, ignition by ground command at
+/// T1 − 24 min, the burn to its delta-V, sun acquisition by ground command at T1 + 28
+/// min and 12 min of sun pointing. Simulated span about 5 h 20 min per cycle.
+fn boost_cycle(sim: &mut GeoSim, log: &mut Log, delta_v: f64) -> Boost {
+    let lead = 265.0 * 60.0;
+    let mut to_apogee = time_to_apogee(&sim.plant.orbit());
+    if to_apogee < lead + 60.0 {
+        to_apogee += 2.0 * std::f64::consts::PI * (sim.plant.orbit().position.norm().powi(3) / geo_support::MU).sqrt();
+    }
+    sim.skip(to_apogee - lead);
+    let t1 = sim.t + lead;
+    run_until(sim, log, t1 - 250.0 * 60.0, |_, _| {});
+    command(sim, log, Telecommand::GoToMode(ModeId::GyroCalibration));
+    run_until(sim, log, t1 - 160.0 * 60.0 + 1.0, |_, _| {});
+    assert_eq!(sim.fsw.mode(), ModeId::EarthAcquisition, "gyro calibration lasts 90 min");
+    let bias = sim.last.unwrap().telemetry.gyro_bias;
+    let bias_error = (Vector3::new(bias.x, bias.y, bias.z) - geo_support::gyro_bias()).amax();
+    run_until(sim, log, t1 - 60.0 * 60.0, |_, _| {});
+    let load = aocs::fsw::fsw::ParameterTable::ApogeeBurn { delta_v, max_duration: 3600.0 };
+    command(sim, log, Telecommand::LoadParameters { activate_at: sim.t, table: load });
+    let mut earth_error: f64 = 0.0;
+    run_until(sim, log, t1 - 24.0 * 60.0, |s, _| earth_error = earth_error.max(s.earth_error()));
+    command(sim, log, Telecommand::GoToMode(ModeId::ApogeeBoost));
+    let (mut dv, mut max_error, mut burn_time) = (0.0, 0.0f64, 0.0);
+    while sim.fsw.mode() == ModeId::ApogeeBoost {
+        let mass = sim.plant.mass();
+        let out = sim.step(&[]);
+        log.record(&out);
+        if out.commands.engine_on {
+            dv += 420.0 / mass * sim.dt;
+            burn_time += sim.dt;
+            max_error = max_error.max(sim.truth_error().norm());
+        }
+        assert!(sim.t < t1 + 60.0 * 60.0, "burn never completed");
+    }
+    let fsw_delta_v = sim.last.unwrap().telemetry.burn.delivered;
+    run_until(sim, log, t1 + 28.0 * 60.0, |_, _| {});
+    command(sim, log, Telecommand::GoToMode(ModeId::SunAcquisition));
+    run_until(sim, log, t1 + 40.0 * 60.0, |_, _| {});
+    assert_eq!(sim.fsw.mode(), ModeId::SunPointing);
+    Boost { bias_error, earth_error, delta_v: dv, fsw_delta_v, max_error, burn_time }
+}
+
+#[test]
+fn geo_sequence_separation_to_first_boost() {
+    let (mut sim, mut log) = separation_to_cruise();
+    let b = boost_cycle(&mut sim, &mut log, 490.0);
+    println!(
+        "boost 1: gyro bias error {:.4} deg/h, earth pointing error <= {:.3} deg, delta-V {:.2} m/s (FSW {:.2}) in {:.0} s, \
+         attitude error <= {:.3} deg",
+        b.bias_error / DEG * 3600.0,
+        b.earth_error / DEG,
+        b.delta_v,
+        b.fsw_delta_v,
+        b.burn_time,
+        b.max_error / DEG
+    );
+    for (t, m) in &log.transitions {
+        println!("  {:>9.1} s  {}", t, m.name());
+    }
+    assert!(b.bias_error < 0.1 * DEG / 3600.0);
+    assert!(b.earth_error < 0.5 * DEG);
+    assert!((b.delta_v - 490.0).abs() < 0.01 * 490.0);
+    assert!(b.max_error < 0.5 * DEG);
 }
 
 #[test]

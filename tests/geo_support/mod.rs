@@ -66,23 +66,41 @@ pub struct GeoSim {
     pub last: Option<StepOutput>,
 }
 
-/// Perigee direction of the test GTO: equatorial, with the apogee velocity pointing away
-/// from the sun, so that at apogee the orbit frame has the sun on −X_B and nadir ⟂ sun.
-pub fn perigee_direction() -> Vector3<f64> {
-    let sun = aocs::plant::ephemeris::sun_direction(EPOCH);
-    sun.cross(&Vector3::z()).normalize()
+/// Minutes before apogee at which the test GTO has nadir perpendicular to the sun: the
+/// middle of the 90 min gyro calibration that starts at T1 − 250 min (Table 1.1 events
+/// 9-10), so that rolling about the sun line finds the earth and the calibration sees
+/// both the earth and the sun.
+pub const PERPENDICULAR_BEFORE_APOGEE: f64 = 205.0;
+
+/// True anomaly [rad] `dt` [s] before apogee on the orbit of radii `rp`, `ra` [m].
+fn true_anomaly_before_apogee(rp: f64, ra: f64, dt: f64) -> f64 {
+    let (a, e) = (0.5 * (rp + ra), (ra - rp) / (ra + rp));
+    let m = std::f64::consts::PI - dt * (MU / a.powi(3)).sqrt();
+    let mut ecc = m;
+    for _ in 0..50 {
+        ecc -= (ecc - e * ecc.sin() - m) / (1.0 - e * ecc.cos());
+    }
+    2.0 * ((1.0 + e).sqrt() * (0.5 * ecc).sin()).atan2((1.0 - e).sqrt() * (0.5 * ecc).cos())
 }
 
-/// Equatorial orbit with radii `rp`, `ra` [m], perigee along [`perigee_direction`], at
-/// mean anomaly `m` [rad].
-pub fn orbit(rp: f64, ra: f64, m: f64) -> OrbitState {
-    let p = perigee_direction();
+/// Argument of perigee [rad] of the equatorial test GTO (radii `rp`, `ra` [m]): nadir
+/// is perpendicular to the sun [`PERPENDICULAR_BEFORE_APOGEE`] min before apogee, on
+/// the side that leaves the apogee velocity pointing away from the sun.
+pub fn gto_arg_perigee(rp: f64, ra: f64) -> f64 {
+    let sun = aocs::plant::ephemeris::sun_direction(EPOCH);
+    let nu = true_anomaly_before_apogee(rp, ra, PERPENDICULAR_BEFORE_APOGEE * 60.0);
+    sun.y.atan2(sun.x) + 0.5 * std::f64::consts::PI - nu
+}
+
+/// Equatorial orbit with radii `rp`, `ra` [m], argument of perigee `w` [rad], at mean
+/// anomaly `m` [rad].
+pub fn orbit(rp: f64, ra: f64, w: f64, m: f64) -> OrbitState {
     let elements = Elements {
         semi_major_axis: 0.5 * (rp + ra),
         eccentricity: (ra - rp) / (ra + rp),
         inclination: 0.0,
         raan: 0.0,
-        arg_perigee: p.y.atan2(p.x),
+        arg_perigee: w,
         mean_anomaly: m,
     };
     Elements::try_new(elements).unwrap().to_state(MU)
