@@ -177,6 +177,107 @@ fn geo_sequence_separation_to_first_boost() {
     assert!(b.max_error < 0.5 * DEG);
 }
 
+/// What the GEO phase measured.
+struct GeoPhase {
+    run_up_minutes: f64,
+    normal_at: f64,
+    max_roll: f64,
+    max_pitch: f64,
+    wheel_momentum: f64,
+}
+
+/// GEO: the coast to T2 is compressed (6 h of sun-pointing drift, nothing happens);
+/// then GEO earth acquisition by ground command at T2 (event 32), the wheel run-up
+/// command at T2 + 30 min (event 33), station keeping and normal mode by the guards,
+/// and one hour of normal mode (simulated span about 2 h 40 min).
+fn geo_phase(sim: &mut GeoSim, log: &mut Log) -> GeoPhase {
+    sim.skip(6.0 * 3600.0);
+    let t2 = sim.t;
+    command(sim, log, Telecommand::GoToMode(ModeId::GeoEarthAcquisition));
+    run_until(sim, log, t2 + 30.0 * 60.0, |_, _| {});
+    command(sim, log, Telecommand::GoToMode(ModeId::WheelRunUp));
+    let command_at = sim.t;
+    let nominal = sim.config.momentum_wheel.unwrap().nominal_momentum;
+    let mut at_speed = None;
+    run_until(sim, log, t2 + 90.0 * 60.0, |s, out| {
+        if at_speed.is_none() && (out.telemetry.wheel_momentum[0] - nominal).abs() < 0.01 * nominal.abs() {
+            at_speed = Some(s.t);
+        }
+    });
+    let normal_at = log.entered(ModeId::Normal).expect("normal never entered");
+    let (mut max_roll, mut max_pitch) = (0.0f64, 0.0f64);
+    run_until(sim, log, normal_at + 3600.0, |s, _| {
+        let (roll, pitch) = s.roll_pitch();
+        max_roll = max_roll.max(roll.abs());
+        max_pitch = max_pitch.max(pitch.abs());
+    });
+    assert_eq!(sim.fsw.mode(), ModeId::Normal);
+    GeoPhase {
+        run_up_minutes: (at_speed.expect("wheel never at speed") - command_at) / 60.0,
+        normal_at: normal_at - t2,
+        max_roll,
+        max_pitch,
+        wheel_momentum: sim.last.unwrap().telemetry.wheel_momentum[0],
+    }
+}
+
+/// The whole sequence, separation to normal mode (simulated span about 22 h, the
+/// coasts between compressed as stated in [`boost_cycle`] and [`geo_phase`]).
+#[test]
+fn geo_sequence_separation_to_normal_mode() {
+    let (mut sim, mut log) = separation_to_cruise();
+    for (k, dv) in [490.0, 490.0, 498.0].into_iter().enumerate() {
+        let b = boost_cycle(&mut sim, &mut log, dv);
+        println!(
+            "boost {}: gyro bias error {:.4} deg/h, earth pointing error <= {:.3} deg, delta-V {:.2} m/s \
+             (commanded {dv}, FSW {:.2}) in {:.0} s, attitude error <= {:.3} deg",
+            k + 1,
+            b.bias_error / DEG * 3600.0,
+            b.earth_error / DEG,
+            b.delta_v,
+            b.fsw_delta_v,
+            b.burn_time,
+            b.max_error / DEG
+        );
+        assert!(b.bias_error < 0.1 * DEG / 3600.0, "boost {k}");
+        assert!(b.earth_error < 0.5 * DEG, "boost {k}");
+        assert!((b.delta_v - dv).abs() < 0.01 * dv, "boost {k}");
+        assert!(b.max_error < 0.5 * DEG, "boost {k}");
+    }
+    let o = sim.plant.orbit();
+    println!("orbit after the boosts: r {:.0} km, v {:.1} m/s", o.position.norm() / 1e3, o.velocity.norm());
+    let g = geo_phase(&mut sim, &mut log);
+    println!(
+        "GEO: wheel at nominal momentum {:.2} min after the command, normal at T2 + {:.1} min, \
+         max |roll| {:.4} deg and |pitch| {:.4} deg over 1 h of normal mode, wheel {:.3} N m s",
+        g.run_up_minutes,
+        g.normal_at / 60.0,
+        g.max_roll / DEG,
+        g.max_pitch / DEG,
+        g.wheel_momentum
+    );
+    for (t, m) in &log.transitions {
+        println!("  {:>9.1} s  {}", t, m.name());
+    }
+    assert!((g.run_up_minutes - 15.0).abs() < 1.0, "Table 1.1 events 33-34");
+    assert!(g.max_roll < 0.1 * DEG);
+    // Table 1.1 order: the cruise and three boost cycles, then GEO to normal.
+    let modes: Vec<ModeId> = log.transitions.iter().map(|(_, m)| *m).collect();
+    let mut expected = vec![ModeId::RateDamping, ModeId::SunAcquisition, ModeId::SunPointing];
+    for _ in 0..3 {
+        expected.extend([
+            ModeId::GyroCalibration,
+            ModeId::EarthAcquisition,
+            ModeId::ApogeeBoost,
+            ModeId::EarthAcquisition,
+            ModeId::SunAcquisition,
+            ModeId::SunPointing,
+        ]);
+    }
+    expected.extend([ModeId::GeoEarthAcquisition, ModeId::WheelRunUp, ModeId::StationKeeping, ModeId::Normal]);
+    assert_eq!(modes, expected);
+}
+
 #[test]
 fn geo_sequence_separation_to_sun_pointing() {
     let (_sim, log) = separation_to_cruise();

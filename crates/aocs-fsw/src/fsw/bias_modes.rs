@@ -10,6 +10,7 @@
 
 use super::{EarthAngles, MomentumWheelConfig};
 use crate::Vector3;
+use crate::bias::filter::LagPairDifferentiator;
 use crate::bias::pitch::PitchController;
 use crate::bias::whecon::Whecon;
 use crate::error::{ConfigError, Problem};
@@ -23,6 +24,9 @@ pub struct BiasCommand {
     /// External torque requested from the thrusters (WHECON roll/yaw and momentum
     /// dumping), body axes [N·m].
     pub thruster_torque: Vector3,
+    /// Earth-sensor roll and pitch through the loops' two-pole filters [rad] (what the
+    /// guards compare with their limits; the raw angles carry the sensor noise).
+    pub filtered: EarthAngles,
 }
 
 /// The momentum wheel's loops.
@@ -34,6 +38,8 @@ pub struct BiasLoops {
     whecon: Whecon,
     dumping_fresh: ThrusterDumping,
     dumping: ThrusterDumping,
+    /// Roll and pitch filters for the guards, at the WHECON and pitch-loop corners.
+    guard_filters: [LagPairDifferentiator; 2],
 }
 
 impl BiasLoops {
@@ -49,13 +55,26 @@ impl BiasLoops {
         let pitch = PitchController::try_new(config.pitch)?;
         let whecon = Whecon::try_new(config.whecon)?;
         let dumping = ThrusterDumping::try_new(config.dumping)?;
-        Ok(Self { config, fresh: (pitch, whecon), pitch, whecon, dumping_fresh: dumping.clone(), dumping })
+        let guard_filters = [
+            LagPairDifferentiator::try_new(config.whecon.filter_corner)?,
+            LagPairDifferentiator::try_new(config.pitch.filter_corner)?,
+        ];
+        Ok(Self {
+            config,
+            fresh: (pitch, whecon),
+            pitch,
+            whecon,
+            dumping_fresh: dumping.clone(),
+            dumping,
+            guard_filters,
+        })
     }
 
     /// Restarts the filters (mode entry): the next step starts at rest on its input.
     pub fn reset(&mut self) {
         (self.pitch, self.whecon) = self.fresh;
         self.dumping = self.dumping_fresh.clone();
+        self.guard_filters.iter_mut().for_each(LagPairDifferentiator::reset);
     }
 
     /// Wheel momentum along its axis [N·m·s] from its speed [rad/s].
@@ -86,9 +105,13 @@ impl BiasLoops {
     pub fn step(&mut self, earth: Option<&EarthAngles>, speed: f64, dt: f64) -> BiasCommand {
         let axis = self.config.unit_axis();
         let dump = self.dumping.step(&self.body_momentum(speed)).torque;
+        let [fr, fp] = &self.guard_filters;
+        let held = EarthAngles { roll: fr.output().angle, pitch: fp.output().angle };
         let Some(e) = earth else {
-            return BiasCommand { wheel_torque: 0.0, thruster_torque: dump };
+            return BiasCommand { wheel_torque: 0.0, thruster_torque: dump, filtered: held };
         };
+        let [fr, fp] = &mut self.guard_filters;
+        let filtered = EarthAngles { roll: fr.step(e.roll, dt).angle, pitch: fp.step(e.pitch, dt).angle };
         // The pitch command is ḣ_wy; along an axis of sign s the motor torque is s ḣ_wy.
         let h_dot_y = self.pitch.step(e.pitch, dt).wheel_torque;
         let roll_yaw = self.whecon.step(e.roll, dt);
@@ -96,6 +119,7 @@ impl BiasLoops {
         BiasCommand {
             wheel_torque: (h_dot_y * libm::copysign(1.0, axis.y)).clamp(-limit, limit),
             thruster_torque: Vector3::new(roll_yaw.torque_x, 0.0, roll_yaw.torque_z) + dump,
+            filtered,
         }
     }
 }

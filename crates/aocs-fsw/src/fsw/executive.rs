@@ -6,8 +6,8 @@ use super::burn::BurnMonitor;
 use super::spin_modes::SpinControl;
 use super::thruster_chain::{Modulation, ThrusterChain};
 use super::{
-    Actuators, AttitudeDetermination, CheckedFrame, Commands, EarthAngles, FswConfig, ParameterTable, SensorFrame,
-    StepOutput, Telecommand, Telemetry, check_frame,
+    Actuators, AttitudeDetermination, CheckedFrame, Commands, FswConfig, ParameterTable, SensorFrame, StepOutput,
+    Telecommand, Telemetry, check_frame,
 };
 use crate::Vector3;
 use crate::actuation::Bdot;
@@ -59,8 +59,6 @@ pub struct Fsw {
     entered: Option<ModeId>,
     /// The sun modes fly the direct sun-sensor law: entered without an attitude fix.
     pub(super) sun_direct: bool,
-    /// Last valid earth-sensor angles (the bias modes' error when the sensor drops out).
-    pub(super) last_earth: Option<EarthAngles>,
 }
 
 /// Which actuators realise a control torque.
@@ -152,7 +150,6 @@ impl Fsw {
             spin,
             entered: None,
             sun_direct: false,
-            last_earth: None,
             config,
         })
     }
@@ -183,10 +180,6 @@ impl Fsw {
         let mut faults = self.mask_faults(checked.faults);
         faults.set(Fault::WheelInvalid, wheel_fault);
         self.record_fault_edges(faults, now, &mut events);
-
-        if checked.frame.earth.valid {
-            self.last_earth = Some(checked.frame.earth.value);
-        }
 
         let before = self.manager.mode();
         if self.entered != Some(before) {

@@ -230,21 +230,20 @@ impl Fsw {
     }
 
     /// `station_keeping` and `normal`: pitch by the wheel, roll/yaw by WHECON and the
-    /// dumping pulses through the integrating modulators. The guards see the earth-sensor
-    /// roll and pitch (the last valid ones during an outage) and the rate relative to
-    /// the orbit frame.
+    /// dumping pulses through the integrating modulators. The guards see the filtered
+    /// earth-sensor roll and pitch (held during an outage) and the rate relative to the
+    /// orbit frame.
     fn bias_control(&mut self, checked: &CheckedFrame, dt: f64) -> Control {
         let f = &checked.frame;
         let speed = self.momentum_wheel_speed(checked).unwrap_or(0.0);
         let earth = f.earth.valid.then_some(&f.earth.value);
         let command = self.bias.as_mut().map(|b| b.step(earth, speed, dt)).unwrap_or_default();
-        let angles = self.last_earth.unwrap_or_default();
-        let error = Vector3::new(angles.roll, angles.pitch, 0.0);
+        let angles = command.filtered;
         let orbit_rate = orbit_frame(&f.navigation.value.position, &f.navigation.value.velocity)
             .filter(|_| f.navigation.valid)
             .map_or(Vector3::zeros(), |r| r.rate);
         let law = LawOutput {
-            error,
+            error: Vector3::new(angles.roll, angles.pitch, 0.0),
             error_angle: libm::hypot(angles.roll, angles.pitch),
             relative_rate: self.estimator.rate() - orbit_rate,
             torque: command.thruster_torque,
