@@ -282,6 +282,10 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
             max_acceleration: deg(f.slew.max_acceleration_deg_s2),
         },
         initial_target: quaternion_321(f.initial_target_euler_deg.map(deg)),
+        thrusters: None,
+        engine: None,
+        momentum_wheel: None,
+        spin: None,
     };
     if config.unloading.is_some() && (config.wheels.is_none() || config.max_dipole.is_none()) {
         return Err((at("fsw.unloading"), "needs three or more spacecraft.wheels and spacecraft.torquers".to_owned()));
