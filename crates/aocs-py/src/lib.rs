@@ -1,9 +1,31 @@
 //! Python bindings (`aocs._aocs`), built with maturin.
+//!
+//! The `aocs` Python package re-exports everything defined here. Conventions at this
+//! edge: quaternions are scalar last `[q1, q2, q3, q4]` and map reference (inertial)
+//! components into body components (Sidi Eq. A.4.15); arrays are SI unless their name
+//! carries a unit suffix; mode names are the snake_case identifiers of `ModeId::name`.
+//! Bad inputs raise `aocs.ConfigError` (a `ValueError`), `TypeError` or `ValueError`
+//! as documented in [`errors`]; no input crashes the interpreter.
+
+pub mod convert;
+pub mod design;
+pub mod errors;
+pub mod laws;
+
 use pyo3::prelude::*;
 
 /// The native module behind the `aocs` Python package.
 #[pymodule]
 fn _aocs(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("ConfigError", py.get_type::<errors::ConfigError>())?;
+    m.add_function(wrap_pyfunction!(design::pd_gains, m)?)?;
+    m.add_function(wrap_pyfunction!(design::loop_shape, m)?)?;
+    m.add_class::<laws::QuaternionPd>()?;
+    m.add_class::<laws::DcmPd>()?;
+    m.add_class::<laws::EulerAxisPd>()?;
+    m.add_class::<laws::EulerAnglePd>()?;
+    m.add_class::<laws::Pid>()?;
     Ok(())
 }

@@ -2,8 +2,34 @@
 
 The engine is Rust (the ``aocs-fsw`` and ``aocs-plant`` crates); this package is its
 Python face, built with pyo3 and maturin.
+
+Conventions: quaternions are scalar last ``[q1, q2, q3, q4]`` and map reference
+(inertial) components into body components (Sidi Eq. A.4.15); arrays are SI unless
+their name carries a unit suffix (``_deg``, ``_rpm``); mode names are snake_case
+(``"fine_pointing"``). Bad inputs raise :class:`ConfigError` (a ``ValueError``),
+``TypeError`` (wrong type) or ``ValueError`` (wrong shape or unknown name).
 """
 
-from aocs._aocs import __version__
+from aocs._aocs import (
+    ConfigError,
+    DcmPd,
+    EulerAnglePd,
+    EulerAxisPd,
+    Pid,
+    QuaternionPd,
+    __version__,
+    loop_shape,
+    pd_gains,
+)
 
-__all__ = ["__version__"]
+__all__ = [
+    "ConfigError",
+    "DcmPd",
+    "EulerAnglePd",
+    "EulerAxisPd",
+    "Pid",
+    "QuaternionPd",
+    "__version__",
+    "loop_shape",
+    "pd_gains",
+]
