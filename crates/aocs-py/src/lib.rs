@@ -10,7 +10,12 @@
 pub mod convert;
 pub mod design;
 pub mod errors;
+pub mod fsw;
 pub mod laws;
+pub mod plant;
+pub mod plant_config;
+pub mod sensor_frame;
+pub mod strict;
 
 use pyo3::prelude::*;
 
@@ -27,5 +32,8 @@ fn _aocs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<laws::EulerAxisPd>()?;
     m.add_class::<laws::EulerAnglePd>()?;
     m.add_class::<laws::Pid>()?;
+    m.add_class::<fsw::Fsw>()?;
+    m.add_class::<fsw::StepOutput>()?;
+    m.add_class::<plant::Plant>()?;
     Ok(())
 }
