@@ -55,8 +55,9 @@ pub fn from_plant(py: Python<'_>, e: aocs_plant::error::PlantConfigError) -> PyE
 /// the wrong type, a `ConfigError` for anything else (missing or unknown keys, bad values).
 pub fn decode_error(py: Python<'_>, what: &str, path: &str, message: &str) -> PyErr {
     let place = if path.is_empty() || path == "." { what.to_owned() } else { format!("{what}.{path}") };
-    // serde's `invalid_type` message, or a Python TypeError raised while reading a value.
-    if message.starts_with("invalid type") || message.starts_with("TypeError") {
+    // serde's `invalid_type` message, pythonize's for a non-mapping or non-sequence, or a
+    // Python TypeError raised while reading a value.
+    if ["invalid type", "unexpected type", "TypeError"].iter().any(|p| message.starts_with(p)) {
         PyTypeError::new_err(format!("{place}: {message}"))
     } else {
         config_error(py, &place, message)
