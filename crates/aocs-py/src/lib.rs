@@ -12,8 +12,11 @@ pub mod design;
 pub mod errors;
 pub mod fsw;
 pub mod laws;
+pub mod mcap_read;
 pub mod plant;
 pub mod plant_config;
+pub mod run;
+pub mod scenario;
 pub mod sensor_frame;
 pub mod strict;
 
@@ -35,5 +38,11 @@ fn _aocs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<fsw::Fsw>()?;
     m.add_class::<fsw::StepOutput>()?;
     m.add_class::<plant::Plant>()?;
+    m.add("ScenarioError", py.get_type::<scenario::ScenarioError>())?;
+    m.add_class::<scenario::Scenario>()?;
+    m.add_function(wrap_pyfunction!(scenario::load_scenario, m)?)?;
+    m.add_class::<run::Run>()?;
+    m.add_function(wrap_pyfunction!(run::run, m)?)?;
+    m.add_function(wrap_pyfunction!(run::read_mcap, m)?)?;
     Ok(())
 }

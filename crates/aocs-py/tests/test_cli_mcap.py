@@ -16,6 +16,7 @@ import time
 
 import jsonschema
 import pytest
+from cli import aocs_binary
 from mcap.reader import make_reader
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
@@ -38,13 +39,6 @@ CHANNELS = {
 }
 # Channels written once per log step (the events channel is written as things happen).
 PERIODIC = CHANNELS - {"/fsw/events"}
-
-
-def aocs_binary() -> pathlib.Path:
-    exe = ROOT / "target" / "release" / "aocs"
-    if not exe.exists():
-        subprocess.run(["cargo", "build", "--release", "--bin", "aocs"], cwd=ROOT, check=True)
-    return exe
 
 
 def run(out: pathlib.Path, *extra: str) -> subprocess.CompletedProcess:

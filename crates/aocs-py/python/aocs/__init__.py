@@ -19,10 +19,16 @@ from aocs._aocs import (
     Pid,
     Plant,
     QuaternionPd,
+    Run,
+    Scenario,
+    ScenarioError,
     StepOutput,
     __version__,
+    load_scenario,
     loop_shape,
     pd_gains,
+    read_mcap,
+    run,
 )
 
 __all__ = [
@@ -34,8 +40,14 @@ __all__ = [
     "Pid",
     "Plant",
     "QuaternionPd",
+    "Run",
+    "Scenario",
+    "ScenarioError",
     "StepOutput",
     "__version__",
+    "load_scenario",
     "loop_shape",
     "pd_gains",
+    "read_mcap",
+    "run",
 ]

@@ -5,6 +5,7 @@ Conventions: quaternions are scalar last ``[q1, q2, q3, q4]`` and map reference
 their name carries a unit suffix; mode names are snake_case.
 """
 
+import os
 from typing import Any, Literal, Mapping, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
@@ -249,3 +250,69 @@ class Plant:
     def velocity(self) -> Array: ...
     @property
     def wheel_count(self) -> int: ...
+
+class ScenarioError(ValueError):
+    """A scenario that cannot be read, parsed or validated; the message is the CLI's."""
+
+    file: str
+    line: int
+    col: int
+    key: str
+    message: str
+
+class Scenario:
+    """A validated scenario (the runner's TOML schema)."""
+
+    def with_overrides(self, overrides: Mapping[str, Any]) -> "Scenario":
+        """A changed, validated copy; keys are the schema's dotted keys."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def file(self) -> str: ...
+    @property
+    def text(self) -> str: ...
+    @property
+    def has_ci(self) -> bool: ...
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+def load_scenario(path_or_toml_text: PathLike) -> Scenario:
+    """Loads and validates a scenario from a path or TOML text (a string with a newline)."""
+
+class Run:
+    """Time histories (one row per log sample) and the summary of a run."""
+
+    @property
+    def t(self) -> Array: ...
+    @property
+    def quaternion(self) -> Array: ...
+    @property
+    def body_rate(self) -> Array: ...
+    @property
+    def attitude_error_deg(self) -> Array: ...
+    @property
+    def wheel_speed_rpm(self) -> Array: ...
+    @property
+    def thruster_on_time(self) -> Array: ...
+    @property
+    def mode(self) -> list[str]: ...
+    @property
+    def events(self) -> list[dict[str, Any]]: ...
+    @property
+    def summary(self) -> Optional[dict[str, Any]]: ...
+    @property
+    def exit_code(self) -> Optional[int]: ...
+
+def run(
+    scenario: Union[Scenario, PathLike],
+    overrides: Optional[Mapping[str, Any]] = None,
+    *,
+    seed: Optional[int] = None,
+    ci: bool = False,
+    duration: Optional[float] = None,
+    mcap: Optional[PathLike] = None,
+) -> Run:
+    """Runs a scenario closed loop as ``aocs run`` does, without holding the GIL."""
+
+def read_mcap(path: PathLike) -> Run:
+    """The arrays of a run from its MCAP file (and the summary.json beside it, if any)."""
