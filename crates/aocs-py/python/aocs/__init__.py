@@ -1,7 +1,10 @@
 """Attitude and orbit control: flight software, simulation plant and scenario runner.
 
 The engine is Rust (the ``aocs-fsw`` and ``aocs-plant`` crates); this package is its
-Python face, built with pyo3 and maturin.
+Python face, built with pyo3 and maturin: scenario runs (:func:`run`,
+:func:`read_mcap`, :func:`load_scenario`), the flight software (:class:`Fsw`) and the
+plant (:class:`Plant`) stepped from Python, the attitude laws (:class:`QuaternionPd`, ...)
+and the gain design helpers (:func:`pd_gains`, :func:`loop_shape`).
 
 Conventions: quaternions are scalar last ``[q1, q2, q3, q4]`` and map reference
 (inertial) components into body components (Sidi Eq. A.4.15); arrays are SI unless
