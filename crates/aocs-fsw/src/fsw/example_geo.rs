@@ -238,7 +238,7 @@ fn spinner(inertia: Vector3, spin_rate: f64, period: f64) -> SpinConfig {
     }
     SpinConfig {
         spin_rate,
-        spin_time_constant: 60.0,
+        spin_time_constant: 2.0,
         max_spin_torque: torque,
         anc: AncConfig {
             band_low: 0.5 * nutation,
@@ -257,7 +257,10 @@ fn spinner(inertia: Vector3, spin_rate: f64, period: f64) -> SpinConfig {
                 spin_rate,
                 jets,
                 jet_count: 4,
-                minimum_on_time: 0.02,
+                // No minimum in the allocation: with jets 90° apart a kick near a jet
+                // axis needs a short pulse on its neighbour, which the planner would
+                // otherwise reject (the flown on-times are the planner's).
+                minimum_on_time: 0.0,
             },
             jet_thrusters,
             scheme: Scheme::SmallKicks {

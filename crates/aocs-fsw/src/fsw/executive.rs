@@ -154,6 +154,11 @@ impl Fsw {
         })
     }
 
+    /// The precession plan being flown by `spin_precession` (made on entry), if any.
+    pub fn precession_plan(&self) -> Option<&crate::spin::precession::PrecessionPlan> {
+        self.spin.as_ref().and_then(SpinControl::plan)
+    }
+
     /// The current mode.
     pub fn mode(&self) -> ModeId {
         self.manager.mode()

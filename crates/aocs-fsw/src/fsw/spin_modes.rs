@@ -44,6 +44,8 @@ struct Manoeuvre {
     elapsed: f64,
     next: usize,
     remaining: [f64; MAX_JETS],
+    /// Every kick fired, its last pulse commanded in an earlier cycle.
+    done: bool,
 }
 
 /// The controllers of the spin modes.
@@ -120,14 +122,15 @@ impl SpinControl {
             scheme: setup.scheme,
         };
         if let Ok(plan) = planner.plan(&request) {
-            self.manoeuvre = Some(Manoeuvre { plan, elapsed: 0.0, next: 0, remaining: [0.0; MAX_JETS] });
+            self.manoeuvre = Some(Manoeuvre { plan, elapsed: 0.0, next: 0, remaining: [0.0; MAX_JETS], done: false });
         }
         self.manoeuvre.is_some()
     }
 
-    /// Whether the plan has been flown to its last kick.
+    /// Whether the plan has been flown to its last kick, the last pulse commanded in an
+    /// earlier cycle (so that leaving the mode drops no pulse).
     pub fn precession_complete(&self) -> bool {
-        self.manoeuvre.is_some_and(|m| m.next >= m.plan.kicks().len() && m.remaining.iter().all(|t| *t <= 0.0))
+        self.manoeuvre.is_some_and(|m| m.done)
     }
 
     /// The plan being flown.
@@ -143,6 +146,8 @@ impl SpinControl {
         let mut on = [0.0; MAX_THRUSTERS];
         let (Some(setup), Some(m)) = (self.config.precession, self.manoeuvre.as_mut()) else { return on };
         let period = 2.0 * core::f64::consts::PI / setup.planner.spin_rate;
+        let idle = m.remaining.iter().all(|t| *t <= 0.0);
+        m.done = idle && m.next >= m.plan.kicks().len();
         if m.remaining.iter().all(|t| *t <= 0.0)
             && let Some(kick) = m.plan.kicks().get(m.next)
         {
