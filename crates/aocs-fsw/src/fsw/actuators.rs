@@ -119,11 +119,12 @@ fn limit_wheels(torque: &mut [f64; MAX_WHEELS], max: &[f64; MAX_WHEELS]) {
 }
 
 /// A non-finite dipole becomes 0; otherwise the vector is scaled so that no rod exceeds
-/// `max` [A·m²] (Sidi Example 7.4.1's proportional scaling).
+/// `max` [A·m²] (Sidi Example 7.4.1's proportional scaling). The scaled peak rod is
+/// set to `max` exactly: `x · (max / peak)` can round one ulp above it.
 fn limit_dipole(dipole: &Vector3, max: f64) -> Vector3 {
     if !dipole.iter().all(|x| x.is_finite()) {
         return Vector3::zeros();
     }
     let peak = dipole.amax();
-    if peak > max { dipole * (max / peak) } else { *dipole }
+    if peak > max { dipole.map(|x| (x * (max / peak)).clamp(-max, max)) } else { *dipole }
 }

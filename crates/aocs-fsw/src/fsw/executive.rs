@@ -125,7 +125,8 @@ impl Fsw {
     pub fn step(&mut self, frame: &SensorFrame, telecommands: &[Telecommand]) -> StepOutput {
         let mut events = EventList::default();
         let mut checked = check_frame(frame, self.clock, self.config.period, &self.config.input_limits);
-        let now = self.advance_clock(frame.time, checked.dt);
+        let now = checked.frame.time;
+        self.clock = Some(now);
         self.correct_sun_bias(&mut checked);
         self.apply_telecommands(telecommands, now, &mut events);
         self.activate_pending(now, &mut events);
@@ -151,17 +152,6 @@ impl Fsw {
         };
         let telemetry = self.telemetry(now, &control, updates, self.actuators.wheel_momentum(&speeds), faults, events);
         StepOutput { commands, telemetry }
-    }
-
-    /// The on-board clock: the frame time when it advances, else the last time plus `dt`.
-    fn advance_clock(&mut self, time: f64, dt: f64) -> f64 {
-        let now = match self.clock {
-            Some(last) if !(time.is_finite() && time > last) => last + dt,
-            _ if time.is_finite() => time,
-            _ => dt,
-        };
-        self.clock = Some(now);
-        now
     }
 
     /// Removes the ground-loaded sun-sensor bias: `s_true ≈ s_meas + δ × s_meas`.

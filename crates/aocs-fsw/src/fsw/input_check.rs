@@ -17,16 +17,22 @@ pub struct InputLimits {
     pub max_wheel_speed: f64,
     /// Largest deviation of a star-tracker quaternion's norm from 1.
     pub quaternion_norm_tolerance: f64,
+    /// Largest believable time between two frames, in FSW periods: a longer forward
+    /// jump raises [`Fault::TimeJump`] and the cycle uses one nominal period, so that a
+    /// corrupted time stamp cannot blow up the estimator's propagation.
+    pub max_time_step: f64,
 }
 
 impl Default for InputLimits {
     fn default() -> Self {
-        Self { max_gyro_rate: 1.0, max_wheel_speed: 1000.0, quaternion_norm_tolerance: 1e-3 }
+        Self { max_gyro_rate: 1.0, max_wheel_speed: 1000.0, quaternion_norm_tolerance: 1e-3, max_time_step: 10.0 }
     }
 }
 
 /// The frame after the checks: unusable readings have `valid = false`, unit vectors and
-/// the quaternion are normalised, and `faults` says what was wrong.
+/// the quaternion are normalised, and `faults` says what was wrong. `frame.time` is the
+/// accepted on-board time: the frame's own when it advances plausibly, else the previous
+/// time plus one period.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CheckedFrame {
     /// The cleaned frame.
@@ -58,18 +64,8 @@ impl CheckedFrame {
 pub fn check_frame(frame: &SensorFrame, last_time: Option<f64>, period: f64, limits: &InputLimits) -> CheckedFrame {
     let mut faults = FaultFlags::default();
     let mut out = *frame;
-    let dt = match (frame.time.is_finite(), last_time) {
-        (false, _) => {
-            faults.set(Fault::NonFiniteInput, true);
-            period
-        }
-        (true, Some(last)) if frame.time <= last => {
-            faults.set(Fault::TimeNotAdvancing, true);
-            period
-        }
-        (true, Some(last)) => frame.time - last,
-        (true, None) => period,
-    };
+    let (time, dt) = frame_time(frame.time, last_time, period, limits.max_time_step, &mut faults);
+    out.time = time;
     let mut bad = false;
     out.gyro = check_vector(&frame.gyro, &mut bad, |v| v.amax() <= limits.max_gyro_rate);
     out.magnetometer = check_vector(&frame.magnetometer, &mut bad, |v| v.amax() < 1e-3);
@@ -99,6 +95,19 @@ pub fn check_frame(frame: &SensorFrame, last_time: Option<f64>, period: f64, lim
     faults.set(Fault::MagnetometerInvalid, !out.magnetometer.valid);
     faults.set(Fault::NavigationInvalid, !out.navigation.valid);
     CheckedFrame { frame: out, faults, dt }
+}
+
+/// The accepted time [s] and the time step [s] of a frame stamped `time`.
+fn frame_time(time: f64, last: Option<f64>, period: f64, max_step: f64, faults: &mut FaultFlags) -> (f64, f64) {
+    let fallback = last.map_or(period, |l| l + period);
+    match last {
+        _ if !time.is_finite() => faults.set(Fault::NonFiniteInput, true),
+        Some(l) if time <= l => faults.set(Fault::TimeNotAdvancing, true),
+        Some(l) if time - l > max_step * period => faults.set(Fault::TimeJump, true),
+        Some(l) => return (time, time - l),
+        None => return (time, period),
+    }
+    (fallback, period)
 }
 
 /// A reading is usable when flagged valid, finite (else `bad` is set) and plausible.
@@ -180,11 +189,23 @@ mod tests {
     }
 
     #[test]
-    fn stale_or_backward_time_uses_the_nominal_period_and_is_flagged() {
-        for (t, last) in [(1.0, Some(1.0)), (0.5, Some(1.0)), (f64::NAN, Some(1.0))] {
-            let c = check_frame(&good_frame(t), last, 0.1, &InputLimits::default());
+    fn stale_backward_or_jumping_time_uses_the_nominal_period_and_is_flagged() {
+        let cases = [
+            (1.0, Fault::TimeNotAdvancing),
+            (0.5, Fault::TimeNotAdvancing),
+            (f64::NAN, Fault::NonFiniteInput),
+            (f64::INFINITY, Fault::NonFiniteInput),
+            // 10 periods of 0.1 s is the default largest step: 1.0 + 1.0 + ε jumps.
+            (2.0 + 1e-9, Fault::TimeJump),
+            (1e300, Fault::TimeJump),
+        ];
+        for (t, fault) in cases {
+            let c = check_frame(&good_frame(t), Some(1.0), 0.1, &InputLimits::default());
             assert_eq!(c.dt, 0.1);
-            assert!(c.faults.contains(Fault::TimeNotAdvancing) || c.faults.contains(Fault::NonFiniteInput));
+            assert_eq!(c.frame.time, 1.1, "the on-board clock advances one period");
+            assert!(c.faults.contains(fault), "{t}: {fault:?}");
         }
+        let c = check_frame(&good_frame(2.0), Some(1.0), 0.1, &InputLimits::default());
+        assert!((c.dt - 1.0).abs() < 1e-12 && !c.faults.contains(Fault::TimeJump));
     }
 }

@@ -30,11 +30,13 @@ pub enum Fault {
     ModeTimeout = 10,
     /// Navigation data invalid.
     NavigationInvalid = 11,
+    /// The frame time jumped forward by more than `InputLimits::max_time_step` periods.
+    TimeJump = 12,
 }
 
 impl Fault {
     /// All faults in bit order.
-    pub const ALL: [Fault; 12] = [
+    pub const ALL: [Fault; 13] = [
         Self::NonFiniteInput,
         Self::TimeNotAdvancing,
         Self::GyroInvalid,
@@ -47,6 +49,7 @@ impl Fault {
         Self::RateLimit,
         Self::ModeTimeout,
         Self::NavigationInvalid,
+        Self::TimeJump,
     ];
 
     /// The snake_case identifier used in events and summaries.
@@ -64,6 +67,7 @@ impl Fault {
             Self::RateLimit => "rate_limit",
             Self::ModeTimeout => "mode_timeout",
             Self::NavigationInvalid => "navigation_invalid",
+            Self::TimeJump => "time_jump",
         }
     }
 

@@ -1,0 +1,432 @@
+//! `Fsw::step` under hostile input (issue 11): 100,000 random sensor frames and
+//! telecommand sequences in total, spread over every implemented mode, with NaN,
+//! infinities, subnormals, huge and negative values, every validity-flag pattern, stale
+//! and backward frame times and out-of-range telecommand arguments. Every output must
+//! be finite and within the configured limits, and non-finite data flagged valid must
+//! raise the `non_finite_input` fault.
+//!
+//! The seed is printed; replay a run with `PROPTEST_RNG_SEED=<seed>` (as `scripts/test`
+//! does). Run in the optimised build: `cargo test --release -p aocs-fsw --test
+//! fsw_hostile_input -- --nocapture`.
+#![allow(clippy::unwrap_used, clippy::indexing_slicing, clippy::panic)] // tests may panic
+
+use aocs_fsw::Vector3;
+use aocs_fsw::attitude::{Quaternion, propagate};
+use aocs_fsw::capacity::MAX_WHEELS;
+use aocs_fsw::fsw::{
+    EarthAngles, Fsw, FswConfig, Navigation, ParameterTable, Reading, SensorFrame, StepOutput, Telecommand,
+};
+use aocs_fsw::modes::{Fault, ModeId, ModeRules};
+use proptest::collection::vec;
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Cases and steps per case: 500 x 200 = 100,000 `Fsw::step` calls.
+const CASES: u32 = 500;
+const STEPS: usize = 200;
+
+/// The modes this build implements (`fsw::executive::IMPLEMENTED`).
+const IMPLEMENTED: [ModeId; 10] = [
+    ModeId::Standby,
+    ModeId::RateDamping,
+    ModeId::SunAcquisition,
+    ModeId::SunPointing,
+    ModeId::EarthAcquisition,
+    ModeId::GeoEarthAcquisition,
+    ModeId::FinePointing,
+    ModeId::Slew,
+    ModeId::Safe,
+    ModeId::GyroCalibration,
+];
+
+/// The example configuration with every implemented mode enabled (the extra ones
+/// terminal, falling back to `safe` on the rate limit) and an earth sensor fitted.
+fn all_modes_config() -> FswConfig {
+    let mut c = FswConfig::example_three_axis();
+    c.fitted_sensors.earth = true;
+    let fallback = c.sequence.rules(ModeId::RateDamping);
+    for m in IMPLEMENTED {
+        let rules = c.sequence.rules_mut(m).unwrap();
+        if !rules.enabled {
+            *rules = ModeRules { enabled: true, terminal: true, transitions: [None; 4], timeout: None, ..fallback };
+        }
+    }
+    c
+}
+
+/// A value that is mostly `nominal` and otherwise a special or arbitrary float.
+fn hostile(nominal: impl Strategy<Value = f64> + 'static) -> BoxedStrategy<f64> {
+    let special = prop_oneof![
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(f64::MAX),
+        Just(-f64::MAX),
+        Just(1e300),
+        Just(-1e300),
+        Just(f64::MIN_POSITIVE / 4.0), // subnormal
+        Just(-5e-324),
+        Just(0.0),
+        Just(-0.0),
+    ];
+    prop_oneof![20 => nominal, 1 => special, 1 => any::<f64>()].boxed()
+}
+
+fn vector(range: f64) -> BoxedStrategy<Vector3> {
+    let c = || hostile(-range..range);
+    (c(), c(), c()).prop_map(|(x, y, z)| Vector3::new(x, y, z)).boxed()
+}
+
+/// Mostly a unit quaternion, sometimes off-norm, zero or non-finite.
+fn quaternion() -> BoxedStrategy<Quaternion> {
+    let c = || hostile(-1.0..1.0);
+    let raw = (c(), c(), c(), c()).prop_map(|(a, b, c, d)| Quaternion::new(a, b, c, d));
+    prop_oneof![3 => raw.clone().prop_map(|q| q.try_normalize().unwrap_or(q)), 1 => raw].boxed()
+}
+
+fn reading<T: std::fmt::Debug + Clone + 'static>(value: BoxedStrategy<T>) -> BoxedStrategy<Reading<T>> {
+    (prop::bool::weighted(0.85), value).prop_map(|(valid, value)| Reading { valid, value }).boxed()
+}
+
+fn navigation() -> BoxedStrategy<Navigation> {
+    (vector(8.0e6), vector(8.0e3), vector(1.0), vector(5e-5))
+        .prop_map(|(position, velocity, sun_direction, magnetic_field)| Navigation {
+            position,
+            velocity,
+            sun_direction,
+            magnetic_field,
+        })
+        .boxed()
+}
+
+/// A frame; its time is set by the test from the [`Clock`] below.
+fn frame() -> impl Strategy<Value = SensorFrame> {
+    let earth = (hostile(-0.3..0.3), hostile(-0.3..0.3)).prop_map(|(roll, pitch)| EarthAngles { roll, pitch }).boxed();
+    let wheels = vec(reading(hostile(-700.0..700.0)), MAX_WHEELS);
+    (
+        reading(vector(0.05)),
+        reading(quaternion()),
+        reading(vector(1.0)),
+        reading(vector(1.0)),
+        reading(earth),
+        reading(vector(5e-5)),
+        wheels,
+        reading(navigation()),
+    )
+        .prop_map(|(gyro, star_tracker, sun, coarse_sun, earth, magnetometer, w, navigation)| SensorFrame {
+            time: 0.0,
+            gyro,
+            star_tracker,
+            sun,
+            coarse_sun,
+            earth,
+            magnetometer,
+            wheel_speed: core::array::from_fn(|i| w[i]),
+            navigation,
+        })
+}
+
+/// How the frame time moves: mostly one period on, sometimes jittered, stale, backwards
+/// or an arbitrary (possibly non-finite or huge) value.
+#[derive(Debug, Clone, Copy)]
+enum Clock {
+    Nominal,
+    Jitter(f64),
+    Stale,
+    Back(f64),
+    Set(f64),
+}
+
+fn clock() -> impl Strategy<Value = Clock> {
+    prop_oneof![
+        40 => Just(Clock::Nominal),
+        3 => (0.0..5.0).prop_map(Clock::Jitter),
+        1 => Just(Clock::Stale),
+        1 => (0.0..100.0).prop_map(Clock::Back),
+        1 => hostile(-1e4..1e6).prop_map(Clock::Set),
+    ]
+}
+
+fn telecommand() -> impl Strategy<Value = Telecommand> {
+    let table = prop_oneof![
+        vector(0.2).prop_map(ParameterTable::SunSensorBias),
+        (hostile(-0.1..2.0), hostile(-0.5..6.0))
+            .prop_map(|(natural_frequency, damping)| ParameterTable::PointingBandwidth { natural_frequency, damping }),
+    ];
+    prop_oneof![
+        4 => prop::sample::select(ModeId::ALL.to_vec()).prop_map(Telecommand::GoToMode),
+        1 => quaternion().prop_map(Telecommand::PointAt),
+        2 => (prop_oneof![4 => 0u8..6, 1 => any::<u8>()], any::<bool>())
+            .prop_map(|(wheel, healthy)| Telecommand::SetWheelHealth { wheel, healthy }),
+        1 => (hostile(-10.0..100.0), table)
+            .prop_map(|(activate_at, table)| Telecommand::LoadParameters { activate_at, table }),
+    ]
+}
+
+fn telecommands() -> impl Strategy<Value = Vec<Telecommand>> {
+    prop_oneof![16 => Just(Vec::new()), 3 => vec(telecommand(), 1..3), 1 => vec(telecommand(), 3..12)]
+}
+
+/// A coherent spacecraft: constant body rate from an initial attitude, fixed sun and
+/// field directions, constant wheel speeds; every sensor valid and consistent, so the
+/// estimator initialises and the modes run their real laws before data is corrupted.
+#[derive(Debug, Clone, Copy)]
+struct Truth {
+    attitude: Quaternion,
+    rate: Vector3,
+    wheel_speed: f64,
+}
+
+impl Truth {
+    fn frame(&self, t: f64) -> SensorFrame {
+        let q = propagate(&self.attitude, &self.rate, t);
+        let sun = Vector3::new(0.6, -0.8, 0.0);
+        let field = Vector3::new(1e-5, 2e-5, -3e-5);
+        let mut f = SensorFrame {
+            time: t,
+            gyro: Reading::valid(self.rate),
+            star_tracker: Reading::valid(q),
+            sun: Reading::valid(q.ref_to_body(&sun)),
+            coarse_sun: Reading::valid(q.ref_to_body(&sun)),
+            // Not consistent with the orbit: invalid unless a corruption sets the flag.
+            earth: Reading { valid: false, value: EarthAngles { roll: 0.01, pitch: -0.02 } },
+            magnetometer: Reading::valid(q.ref_to_body(&field)),
+            navigation: Reading::valid(Navigation {
+                position: Vector3::new(7.0e6, 0.0, 0.0),
+                velocity: Vector3::new(0.0, 7.5e3, 0.0),
+                sun_direction: sun,
+                magnetic_field: field,
+            }),
+            ..SensorFrame::default()
+        };
+        f.wheel_speed.iter_mut().for_each(|w| *w = Reading::valid(self.wheel_speed));
+        f
+    }
+}
+
+fn truth() -> impl Strategy<Value = Truth> {
+    let unit = (-1.0..1.0, -1.0..1.0, -1.0..1.0, 0.1..1.0)
+        .prop_map(|(a, b, c, d)| Quaternion::new(a, b, c, d).try_normalize().unwrap());
+    (unit, (-0.05..0.05, -0.05..0.05, -0.05..0.05), -900.0..900.0)
+        .prop_map(|(attitude, (x, y, z), wheel_speed)| Truth { attitude, rate: Vector3::new(x, y, z), wheel_speed })
+}
+
+/// A corruption of one scalar (index into [`scalars`]) or one validity flag ([`flags`]).
+#[derive(Debug, Clone, Copy)]
+enum Corruption {
+    Value(usize, f64),
+    Flag(usize, bool),
+}
+
+const SCALARS: usize = 37;
+const FLAGS: usize = 13;
+
+fn corruption() -> impl Strategy<Value = Corruption> {
+    prop_oneof![
+        2 => (0..SCALARS, hostile(-1e3..1e3)).prop_map(|(i, x)| Corruption::Value(i, x)),
+        1 => (0..FLAGS, any::<bool>()).prop_map(|(i, v)| Corruption::Flag(i, v)),
+    ]
+}
+
+/// Every scalar of a frame, in a fixed order.
+fn scalars(f: &mut SensorFrame) -> Vec<&mut f64> {
+    let n = &mut f.navigation.value;
+    let mut out: Vec<&mut f64> = vec![&mut f.time];
+    out.extend(f.gyro.value.iter_mut());
+    out.extend(f.star_tracker.value.q.iter_mut());
+    out.extend(f.sun.value.iter_mut());
+    out.extend(f.coarse_sun.value.iter_mut());
+    out.extend([&mut f.earth.value.roll, &mut f.earth.value.pitch]);
+    out.extend(f.magnetometer.value.iter_mut());
+    out.extend(f.wheel_speed.iter_mut().map(|w| &mut w.value));
+    for v in [&mut n.position, &mut n.velocity, &mut n.sun_direction, &mut n.magnetic_field] {
+        out.extend(v.iter_mut());
+    }
+    assert_eq!(out.len(), SCALARS);
+    out
+}
+
+fn flags(f: &mut SensorFrame) -> Vec<&mut bool> {
+    let mut out = vec![
+        &mut f.gyro.valid,
+        &mut f.star_tracker.valid,
+        &mut f.sun.valid,
+        &mut f.coarse_sun.valid,
+        &mut f.earth.valid,
+        &mut f.magnetometer.valid,
+        &mut f.navigation.valid,
+    ];
+    out.extend(f.wheel_speed.iter_mut().take(FLAGS - 7).map(|w| &mut w.valid));
+    out
+}
+
+/// Where a step's frame comes from: random readings, or the coherent truth with a few
+/// corruptions.
+#[derive(Debug, Clone)]
+#[allow(clippy::large_enum_variant)] // one per step, generated and consumed in place
+enum Source {
+    Random(SensorFrame),
+    Corrupted(Vec<Corruption>),
+}
+
+type Steps = Vec<(Clock, Source, Vec<Telecommand>)>;
+
+/// The steps of a case: all random frames, or all coherent ones with corruptions.
+fn steps() -> impl Strategy<Value = Steps> {
+    let random = frame().prop_map(Source::Random).boxed();
+    let corrupted = vec(corruption(), 0..3).prop_map(Source::Corrupted).boxed();
+    prop_oneof![vec((clock(), random, telecommands()), STEPS), vec((clock(), corrupted, telecommands()), STEPS)]
+}
+
+/// One case: which configuration, the truth of coherent frames, and the steps.
+fn case() -> impl Strategy<Value = (bool, Truth, Steps)> {
+    (any::<bool>(), truth(), steps())
+}
+
+fn finite(name: &str, xs: &[f64]) -> Result<(), TestCaseError> {
+    prop_assert!(xs.iter().all(|x| x.is_finite()), "{name} not finite: {xs:?}");
+    Ok(())
+}
+
+/// Every command within its configured limit, every telemetry value finite.
+fn check_output(out: &StepOutput, c: &FswConfig) -> Result<(), TestCaseError> {
+    let cmd = &out.commands;
+    let w = c.wheels.unwrap().set;
+    for (i, t) in cmd.wheel_torque.iter().enumerate() {
+        let max = if i < w.count { w.max_torque[i] } else { 0.0 };
+        prop_assert!(t.is_finite() && t.abs() <= max, "wheel {i} torque {t} beyond {max}");
+    }
+    let max_dipole = c.max_dipole.unwrap_or(0.0);
+    prop_assert!(cmd.dipole.iter().all(|m| m.is_finite() && m.abs() <= max_dipole), "dipole {:?}", cmd.dipole);
+    prop_assert!(cmd.thruster_on_time.iter().all(|&t| (0.0..=c.period).contains(&t)), "{:?}", cmd.thruster_on_time);
+
+    let tm = &out.telemetry;
+    finite("time", &[tm.time, tm.time_in_mode, tm.error_angle])?;
+    prop_assert!(tm.time_in_mode >= 0.0);
+    for (name, q) in [("attitude", tm.attitude), ("target", tm.target), ("error quaternion", tm.error_quaternion)] {
+        finite(name, &q.q)?;
+        prop_assert!((q.norm() - 1.0).abs() < 1e-6, "{name} norm {}", q.norm());
+    }
+    for (name, v) in [
+        ("rate", tm.rate),
+        ("gyro_bias", tm.gyro_bias),
+        ("attitude_sigma", tm.attitude_sigma),
+        ("attitude_error", tm.attitude_error),
+        ("torque_command", tm.torque_command),
+        ("law.error", tm.law.error),
+        ("law.relative_rate", tm.law.relative_rate),
+        ("law.proportional", tm.law.proportional),
+        ("law.derivative", tm.law.derivative),
+        ("law.rate_feed_forward", tm.law.rate_feed_forward),
+        ("law.acceleration_feed_forward", tm.law.acceleration_feed_forward),
+        ("law.unsaturated", tm.law.unsaturated),
+        ("law.torque", tm.law.torque),
+    ] {
+        finite(name, v.as_slice())?;
+    }
+    finite("law", &[tm.law.error_angle, tm.law.scale])?;
+    finite("wheel_momentum", &tm.wheel_momentum)?;
+    for e in tm.events.iter() {
+        finite("event time", &[e.time])?;
+    }
+    Ok(())
+}
+
+/// Whether a reading flagged valid carries a non-finite value.
+fn has_non_finite(f: &SensorFrame) -> bool {
+    let v = |r: &Reading<Vector3>| r.valid && !r.value.iter().all(|x| x.is_finite());
+    let nav = f.navigation.value;
+    !f.time.is_finite()
+        || v(&f.gyro)
+        || v(&f.sun)
+        || v(&f.coarse_sun)
+        || v(&f.magnetometer)
+        || (f.star_tracker.valid && !f.star_tracker.value.is_finite())
+        || (f.earth.valid && !(f.earth.value.roll.is_finite() && f.earth.value.pitch.is_finite()))
+        || f.wheel_speed.iter().any(|w| w.valid && !w.value.is_finite())
+        || (f.navigation.valid
+            && ![nav.position, nav.velocity, nav.sun_direction, nav.magnetic_field]
+                .iter()
+                .all(|x| x.iter().all(|c| c.is_finite())))
+}
+
+fn seed() -> u64 {
+    std::env::var("PROPTEST_RNG_SEED").ok().and_then(|s| s.trim().parse().ok()).unwrap_or_else(|| {
+        let now = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap_or_default();
+        now.as_secs() ^ u64::from(now.subsec_nanos())
+    })
+}
+
+#[test]
+fn any_frame_and_telecommand_sequence_gives_finite_commands_within_limits() {
+    let seed = seed();
+    println!("PROPTEST_RNG_SEED={seed}");
+    let configs = [FswConfig::example_three_axis(), all_modes_config()];
+    let executed = AtomicUsize::new(0);
+    let tracked = AtomicUsize::new(0);
+    let visits: [AtomicUsize; ModeId::COUNT] = core::array::from_fn(|_| AtomicUsize::new(0));
+    let config =
+        Config { cases: CASES, rng_seed: RngSeed::Fixed(seed), failure_persistence: None, ..Config::default() };
+    let mut runner = TestRunner::new(config);
+    let start = std::time::Instant::now();
+    let result = runner.run(&case(), |(all_modes, truth, steps)| {
+        let c = configs[usize::from(all_modes)];
+        let mut fsw = Fsw::try_new(c).unwrap();
+        let mut t = 0.0f64;
+        for (clock, source, tcs) in steps {
+            t = match clock {
+                Clock::Nominal => t + c.period,
+                Clock::Jitter(k) => t + k * c.period,
+                Clock::Stale => t,
+                Clock::Back(d) => t - d,
+                Clock::Set(x) => x,
+            };
+            let frame = match source {
+                Source::Random(mut f) => {
+                    f.time = t;
+                    f
+                }
+                Source::Corrupted(corruptions) => {
+                    let mut f = truth.frame(t);
+                    for c in corruptions {
+                        match c {
+                            Corruption::Value(i, x) => *scalars(&mut f)[i] = x,
+                            Corruption::Flag(i, v) => *flags(&mut f)[i] = v,
+                        }
+                    }
+                    f
+                }
+            };
+            let out = fsw.step(&frame, &tcs);
+            check_output(&out, &c)?;
+            if has_non_finite(&frame) {
+                prop_assert!(out.telemetry.faults.contains(Fault::NonFiniteInput), "{frame:?}");
+            }
+            visits[out.telemetry.mode.index()].fetch_add(1, Ordering::Relaxed);
+            executed.fetch_add(1, Ordering::Relaxed);
+            if out.telemetry.updates.star_tracker {
+                tracked.fetch_add(1, Ordering::Relaxed);
+            }
+            if !t.is_finite() {
+                t = out.telemetry.time;
+            }
+        }
+        Ok(())
+    });
+    let elapsed = start.elapsed().as_secs_f64();
+    if let Err(e) = result {
+        panic!("seed {seed}: {e}");
+    }
+    let steps = executed.load(Ordering::Relaxed);
+    println!("{steps} steps in {elapsed:.1} s; steps per mode:");
+    for m in IMPLEMENTED {
+        let n = visits[m.index()].load(Ordering::Relaxed);
+        println!("  {:<24} {n}", m.name());
+        assert!(n > 0, "{} never ran", m.name());
+    }
+    assert!(steps >= 100_000, "{steps} steps");
+    // The coherent cases drive the estimator into tracking (not only the reject paths).
+    let tracked = tracked.load(Ordering::Relaxed);
+    println!("star-tracker updates accepted in {tracked} steps");
+}
