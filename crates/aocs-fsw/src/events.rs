@@ -1,6 +1,7 @@
 //! Events raised by the flight software: mode transitions, faults and telecommands.
 
 use crate::capacity::MAX_EVENTS_PER_STEP;
+use crate::modes::fdir::Detection;
 use crate::modes::{Fault, ModeId};
 
 /// Why a mode transition happened.
@@ -51,6 +52,9 @@ pub enum EventKind {
     FaultRaised(Fault),
     /// A fault cleared (falling edge).
     FaultCleared(Fault),
+    /// A fault detector tripped: which fault, which unit, the measured value and the
+    /// threshold (the reason; the recovery follows from the fault, see `modes::fdir`).
+    FaultDetected(Detection),
     /// A telecommand was accepted.
     TelecommandAccepted,
     /// A telecommand was rejected and changed nothing.

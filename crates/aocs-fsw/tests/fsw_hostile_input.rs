@@ -127,8 +127,9 @@ fn frame() -> impl Strategy<Value = SensorFrame> {
         })
 }
 
-/// How the frame time moves: mostly one period on, sometimes jittered, stale, backwards
-/// or an arbitrary (possibly non-finite or huge) value.
+/// The frame's time stamp: the true time (one period on, or a jittered step), the
+/// previous stamp again, a stamp in the past, or an arbitrary (possibly non-finite or
+/// huge) value. True time always advances, as it does for a periodic flight computer.
 #[derive(Debug, Clone, Copy)]
 enum Clock {
     Nominal,
@@ -141,7 +142,7 @@ enum Clock {
 fn clock() -> impl Strategy<Value = Clock> {
     prop_oneof![
         40 => Just(Clock::Nominal),
-        3 => (0.0..5.0).prop_map(Clock::Jitter),
+        3 => (0.2..5.0).prop_map(Clock::Jitter),
         1 => Just(Clock::Stale),
         1 => (0.0..100.0).prop_map(Clock::Back),
         1 => hostile(-1e4..1e6).prop_map(Clock::Set),
@@ -275,7 +276,8 @@ type Steps = Vec<(Clock, Source, Vec<Telecommand>)>;
 /// The steps of a case: all random frames, or all coherent ones with corruptions.
 fn steps() -> impl Strategy<Value = Steps> {
     let random = frame().prop_map(Source::Random).boxed();
-    let corrupted = vec(corruption(), 0..3).prop_map(Source::Corrupted).boxed();
+    let corruptions = prop_oneof![3 => Just(Vec::new()), 1 => vec(corruption(), 1..4)];
+    let corrupted = corruptions.prop_map(Source::Corrupted).boxed();
     prop_oneof![vec((clock(), random, telecommands()), STEPS), vec((clock(), corrupted, telecommands()), STEPS)]
 }
 
@@ -373,22 +375,26 @@ fn any_frame_and_telecommand_sequence_gives_finite_commands_within_limits() {
     let result = runner.run(&case(), |(all_modes, truth, steps)| {
         let c = configs[usize::from(all_modes)];
         let mut fsw = Fsw::try_new(c).unwrap();
-        let mut t = 0.0f64;
+        let (mut t, mut stamp) = (0.0f64, 0.0f64);
         for (clock, source, tcs) in steps {
-            t = match clock {
-                Clock::Nominal => t + c.period,
-                Clock::Jitter(k) => t + k * c.period,
-                Clock::Stale => t,
+            t += match clock {
+                Clock::Jitter(k) => k * c.period,
+                _ => c.period,
+            };
+            stamp = match clock {
+                Clock::Nominal | Clock::Jitter(_) => t,
+                Clock::Stale => stamp,
                 Clock::Back(d) => t - d,
                 Clock::Set(x) => x,
             };
             let frame = match source {
                 Source::Random(mut f) => {
-                    f.time = t;
+                    f.time = stamp;
                     f
                 }
                 Source::Corrupted(corruptions) => {
                     let mut f = truth.frame(t);
+                    f.time = stamp;
                     for c in corruptions {
                         match c {
                             Corruption::Value(i, x) => *scalars(&mut f)[i] = x,
@@ -408,9 +414,6 @@ fn any_frame_and_telecommand_sequence_gives_finite_commands_within_limits() {
             if out.telemetry.updates.star_tracker {
                 tracked.fetch_add(1, Ordering::Relaxed);
             }
-            if !t.is_finite() {
-                t = out.telemetry.time;
-            }
         }
         Ok(())
     });
@@ -429,4 +432,5 @@ fn any_frame_and_telecommand_sequence_gives_finite_commands_within_limits() {
     // The coherent cases drive the estimator into tracking (not only the reject paths).
     let tracked = tracked.load(Ordering::Relaxed);
     println!("star-tracker updates accepted in {tracked} steps");
+    assert!(tracked > steps / 4, "{tracked} tracked steps");
 }

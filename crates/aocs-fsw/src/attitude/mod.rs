@@ -35,7 +35,7 @@ mod quaternion;
 
 pub use dcm::Dcm;
 pub use euler::{EulerAngles, EulerSequence};
-pub use kinematics::{body_rate_from_derivative, propagate, quaternion_derivative};
+pub use kinematics::{body_rate_from_derivative, propagate, quaternion_derivative, rate_between};
 pub use quaternion::Quaternion;
 
 /// Wraps an angle into (-π, π] [rad].

@@ -330,4 +330,13 @@ proptest! {
             prop_assert!((back.roll - phi).abs() < 1e-9 && (back.pitch - theta).abs() < 1e-9 && (back.yaw - psi).abs() < 1e-9);
         }
     }
+
+    #[test]
+    fn rate_between_inverts_propagate(q in unit_quaternion(), x in -0.5f64..0.5, y in -0.5f64..0.5, z in -0.5f64..0.5, dt in 0.01f64..2.0) {
+        // Rotations below π (|ω| dt < 1.5 rad here) are recovered exactly.
+        let w = Vector3::new(x, y, z);
+        let back = rate_between(&q, &propagate(&q, &w, dt), dt).unwrap();
+        prop_assert!((back - w).norm() < 1e-9, "{back} vs {w}");
+        prop_assert!(rate_between(&q, &q, 0.0).is_none());
+    }
 }

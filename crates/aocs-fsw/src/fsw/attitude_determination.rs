@@ -4,7 +4,7 @@
 
 use super::{CheckedFrame, EstimatorConfig};
 use crate::Vector3;
-use crate::attitude::Quaternion;
+use crate::attitude::{Quaternion, rate_between};
 use crate::error::ConfigError;
 use crate::estimation::{Mekf, Update, nadir_from_angles, triad};
 
@@ -21,6 +21,8 @@ pub struct UpdatesUsed {
     pub magnetometer: bool,
     /// Updates rejected by the innovation gate.
     pub gated: u8,
+    /// The star-tracker update was rejected by the innovation gate.
+    pub star_tracker_gated: bool,
 }
 
 /// The estimator state of the flight software.
@@ -30,6 +32,7 @@ pub struct AttitudeDetermination {
     filter: Mekf,
     initialised: bool,
     rate: Vector3,
+    last_star_tracker: Option<Quaternion>,
 }
 
 impl AttitudeDetermination {
@@ -38,7 +41,13 @@ impl AttitudeDetermination {
     /// # Errors
     /// See [`Mekf::try_new`].
     pub fn try_new(config: EstimatorConfig) -> Result<Self, ConfigError> {
-        Ok(Self { filter: Mekf::try_new(config.mekf)?, config, initialised: false, rate: Vector3::zeros() })
+        Ok(Self {
+            filter: Mekf::try_new(config.mekf)?,
+            config,
+            initialised: false,
+            rate: Vector3::zeros(),
+            last_star_tracker: None,
+        })
     }
 
     /// Whether an absolute attitude fix has initialised the filter.
@@ -61,13 +70,30 @@ impl AttitudeDetermination {
         &self.filter
     }
 
+    /// Re-initialises the filter from `attitude` (a star-tracker fix) with the bias
+    /// corrected by `bias_error` [rad/s] (the estimate of bias minus true bias is
+    /// `-bias_error`): the recovery of a gyro bias jump or a diverged estimate.
+    pub fn reinitialise(&mut self, attitude: Quaternion, bias_error: Vector3) {
+        self.filter.reset(attitude, self.filter.bias() + bias_error);
+        self.rate -= bias_error;
+        self.initialised = true;
+    }
+
     /// One cycle: propagate over `checked.dt`, initialise if possible, then update.
+    ///
+    /// The rate is the bias-corrected gyro when valid; without a gyro it is the rate
+    /// between the last two star-tracker attitudes (gyroless, [`rate_between`]), and
+    /// without either the last rate is held (a short outage).
     pub fn step(&mut self, checked: &CheckedFrame) -> UpdatesUsed {
         let f = &checked.frame;
+        let tracker = f.star_tracker.valid.then_some(f.star_tracker.value);
         if f.gyro.valid {
             self.rate = self.filter.corrected_rate(&f.gyro.value);
+        } else if let Some(w) = self.last_star_tracker.zip(tracker).and_then(|(a, b)| rate_between(&a, &b, checked.dt))
+        {
+            self.rate = w;
         }
-        // Without a gyro the last rate is held for propagation (a short outage).
+        self.last_star_tracker = tracker;
         self.filter.propagate(&(self.rate + self.filter.bias()), checked.dt);
         if !self.initialised {
             self.initialise(checked);
@@ -104,9 +130,12 @@ impl AttitudeDetermination {
             Update::Invalid => {}
         };
         let mut flags = [false; 4];
+        let mut star_tracker_gated = false;
         if f.star_tracker.valid {
             let [st, ..] = &mut flags;
-            count(self.filter.update_quaternion(&f.star_tracker.value, cfg.star_tracker_sigma), st);
+            let u = self.filter.update_quaternion(&f.star_tracker.value, cfg.star_tracker_sigma);
+            star_tracker_gated = u == Update::Gated;
+            count(u, st);
         }
         if f.navigation.valid {
             let nav = f.navigation.value;
@@ -129,6 +158,6 @@ impl AttitudeDetermination {
             }
         }
         let [star_tracker, sun, earth, magnetometer] = flags;
-        UpdatesUsed { star_tracker, sun, earth, magnetometer, gated: used.gated }
+        UpdatesUsed { star_tracker, sun, earth, magnetometer, gated: used.gated, star_tracker_gated }
     }
 }

@@ -7,6 +7,7 @@ use crate::attitude::Quaternion;
 use crate::capacity::MAX_WHEELS;
 use crate::error::{ConfigError, Problem, positive, positive3};
 use crate::estimation::MekfConfig;
+use crate::modes::fdir::FdirConfig;
 use crate::modes::{SensorStatus, SequenceConfig};
 use crate::momentum::{MagneticUnloadingConfig, NullSpaceConfig, NullSpaceTarget, UnloadTriggerConfig};
 
@@ -159,6 +160,9 @@ pub struct FswConfig {
     pub slew: SlewLimits,
     /// Initial inertial pointing target of `fine_pointing` (reference -> body).
     pub initial_target: Quaternion,
+    /// Fault detectors (gyro, dropouts, wheels, star-tracker re-acquisition); the wheel
+    /// check is inactive without wheels.
+    pub fdir: FdirConfig,
 }
 
 impl FswConfig {
@@ -191,6 +195,6 @@ impl FswConfig {
         if self.initial_target.try_normalize().is_none() {
             return Err(ConfigError::new("initial_target", Problem::NotFinite));
         }
-        Ok(())
+        self.fdir.validate()
     }
 }

@@ -11,6 +11,7 @@ use crate::actuation::{BdotConfig, WheelSetConfig};
 use crate::attitude::Quaternion;
 use crate::capacity::MAX_WHEELS;
 use crate::estimation::MekfConfig;
+use crate::modes::fdir::{DropoutConfig, FdirConfig, MonitorConfig};
 use crate::modes::{Fault, FaultFlags, Guard, ModeId, ModeRules, SensorStatus, SequenceConfig, Timeout, Transition};
 use crate::momentum::{MagneticUnloadingConfig, NullSpaceTarget, UnloadTriggerConfig};
 
@@ -28,6 +29,13 @@ impl FswConfig {
     /// `fine_pointing` within 0.05° and 0.01°/s held 10 s. Every mode but `safe` falls
     /// back to `safe` above 10°/s, and the pointing modes on a star-tracker outage of
     /// 600 s; `safe` (sun-safe search) waits for the ground.
+    ///
+    /// Fault detection ([`FdirConfig`]): a gyro disagreeing with the star tracker by more
+    /// than 0.05°/s (τ = 1 s) for 5 s has its bias re-estimated; a wheel whose torque
+    /// residual exceeds 0.02 N·m (10 % of its limit, τ = 0.5 s) for 1 s is isolated; the
+    /// gyro may drop out for 1 s, the star tracker and magnetometer for 60 s, the sun
+    /// sensors for 60 s outside eclipse; a star tracker rejected for 10 s re-initialises
+    /// the estimator.
     pub fn example_three_axis() -> Self {
         let inertia = Vector3::new(120.0, 100.0, 80.0);
         let mut set = WheelSetConfig::pyramid(libm::atan(libm::sqrt(0.5)), 0.2);
@@ -90,6 +98,18 @@ impl FswConfig {
             // 78 % of the X-axis torque authority (0.2 N·m / 120 kg·m²) leaves margin for feedback.
             slew: SlewLimits { max_rate: 3.0 * DEG, max_acceleration: 0.075 * DEG },
             initial_target: Quaternion::IDENTITY,
+            fdir: FdirConfig {
+                gyro_check: Some(MonitorConfig { threshold: 0.05 * DEG, time_constant: 1.0, persistence: 5.0 }),
+                wheel_check: Some(MonitorConfig { threshold: 0.02, time_constant: 0.5, persistence: 1.0 }),
+                dropout: DropoutConfig {
+                    gyro: Some(1.0),
+                    star_tracker: Some(60.0),
+                    sun: Some(60.0),
+                    earth: None,
+                    magnetometer: Some(60.0),
+                },
+                reacquire_after: Some(10.0),
+            },
         }
     }
 }

@@ -1,6 +1,7 @@
 //! `Fsw`: the estimators, guidance, laws and actuator logic, with the mode manager
 //! deciding each cycle which of them is in charge.
 
+use super::fault_response::{FaultResponse, Recovery};
 use super::{
     Actuators, AttitudeDetermination, CheckedFrame, Commands, FswConfig, ParameterTable, SensorFrame, StepOutput,
     Telecommand, Telemetry, check_frame,
@@ -63,6 +64,7 @@ pub struct Fsw {
     clock: Option<f64>,
     faults: FaultFlags,
     guided_mode: Option<ModeId>,
+    fault_response: FaultResponse,
 }
 
 /// The control decision of one cycle before the actuator chain.
@@ -106,6 +108,7 @@ impl Fsw {
             clock: None,
             faults: FaultFlags::default(),
             guided_mode: None,
+            fault_response: FaultResponse::default(),
             config,
         })
     }
@@ -134,6 +137,10 @@ impl Fsw {
         let (speeds, wheel_fault) = wheel_speeds(&checked, self.config.wheels.map_or(0, |w| w.set.count));
         let mut faults = self.mask_faults(checked.faults);
         faults.set(Fault::WheelInvalid, wheel_fault);
+        let recovery = Recovery { estimator: &mut self.estimator, actuators: &mut self.actuators };
+        let detected =
+            self.fault_response.step(&self.config, &checked, updates, recovery, now, self.faults, &mut events);
+        faults.0 |= detected.0;
         self.record_fault_edges(faults, now, &mut events);
 
         let before = self.manager.mode();
@@ -150,6 +157,7 @@ impl Fsw {
         } else {
             self.actuators.command(&control.torque, &control.dipole, &speeds, field)
         };
+        self.fault_response.commanded(&commands.wheel_torque);
         let telemetry = self.telemetry(now, &control, updates, self.actuators.wheel_momentum(&speeds), faults, events);
         StepOutput { commands, telemetry }
     }
@@ -194,7 +202,11 @@ impl Fsw {
                 Ok(())
             }
             Telecommand::SetWheelHealth { wheel, healthy } => {
-                self.actuators.set_wheel_failed(usize::from(wheel), !healthy).map_err(|_| Rejection::InvalidArgument)
+                self.actuators
+                    .set_wheel_failed(usize::from(wheel), !healthy)
+                    .map_err(|_| Rejection::InvalidArgument)?;
+                self.fault_response.wheel_declared(usize::from(wheel));
+                Ok(())
             }
             Telecommand::LoadParameters { activate_at, table } => {
                 if !activate_at.is_finite() {

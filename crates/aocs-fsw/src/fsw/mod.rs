@@ -6,6 +6,7 @@ mod commands;
 mod config;
 mod example_config;
 mod executive;
+mod fault_response;
 mod input_check;
 mod sensor_frame;
 mod telecommand;

@@ -32,11 +32,27 @@ pub enum Fault {
     NavigationInvalid = 11,
     /// The frame time jumped forward by more than `InputLimits::max_time_step` periods.
     TimeJump = 12,
+    /// Gyro rate disagrees with the star tracker (bias jump): the bias was re-estimated.
+    GyroDisagreement = 13,
+    /// No valid gyro reading for longer than allowed.
+    GyroDropout = 14,
+    /// No valid star-tracker reading for longer than allowed.
+    StarTrackerDropout = 15,
+    /// No valid sun-sensor reading outside eclipse for longer than allowed.
+    SunDropout = 16,
+    /// No valid earth-sensor reading for longer than allowed.
+    EarthDropout = 17,
+    /// No valid magnetometer reading for longer than allowed.
+    MagnetometerDropout = 18,
+    /// A wheel was found failed and isolated (until the ground declares it healthy).
+    WheelFailure = 19,
+    /// The estimator rejected a valid star tracker for too long and was re-initialised.
+    StarTrackerRejected = 20,
 }
 
 impl Fault {
     /// All faults in bit order.
-    pub const ALL: [Fault; 13] = [
+    pub const ALL: [Fault; 21] = [
         Self::NonFiniteInput,
         Self::TimeNotAdvancing,
         Self::GyroInvalid,
@@ -50,6 +66,14 @@ impl Fault {
         Self::ModeTimeout,
         Self::NavigationInvalid,
         Self::TimeJump,
+        Self::GyroDisagreement,
+        Self::GyroDropout,
+        Self::StarTrackerDropout,
+        Self::SunDropout,
+        Self::EarthDropout,
+        Self::MagnetometerDropout,
+        Self::WheelFailure,
+        Self::StarTrackerRejected,
     ];
 
     /// The snake_case identifier used in events and summaries.
@@ -68,6 +92,14 @@ impl Fault {
             Self::ModeTimeout => "mode_timeout",
             Self::NavigationInvalid => "navigation_invalid",
             Self::TimeJump => "time_jump",
+            Self::GyroDisagreement => "gyro_disagreement",
+            Self::GyroDropout => "gyro_dropout",
+            Self::StarTrackerDropout => "star_tracker_dropout",
+            Self::SunDropout => "sun_dropout",
+            Self::EarthDropout => "earth_dropout",
+            Self::MagnetometerDropout => "magnetometer_dropout",
+            Self::WheelFailure => "wheel_failure",
+            Self::StarTrackerRejected => "star_tracker_rejected",
         }
     }
 

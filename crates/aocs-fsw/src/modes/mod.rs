@@ -6,6 +6,7 @@
 //! (Sidi §1.2, Table 1.1 for the geostationary mission).
 
 mod faults;
+pub mod fdir;
 mod guard;
 mod manager;
 mod mode_id;
