@@ -1,0 +1,380 @@
+//! Closed-loop fault injection (issue 11): the example three-axis `Fsw` in fine pointing
+//! against the plant's rigid body with four wheels, with one fault injected per test.
+//! Each test computes, before the run, the time within which the fault must be flagged
+//! from the detector's configured threshold, filter time constant and persistence and
+//! the size of the fault; checks that the right `FaultDetected` event is logged, that
+//! nothing is flagged before the fault, and that the spacecraft ends in the expected
+//! mode with its attitude held.
+//!
+//! A residual step of size R through the detectors' first-order filter (time constant
+//! τ) crosses the threshold r_th after `τ ln(R / (R − r_th))`; the detector trips a
+//! persistence P later; allowing two FSW cycles for sampling, the bound is
+//! `τ ln(R / (R − r_th)) + P + 2 Δt`.
+//!
+//! Sensors are the truth with white noise as in `fsw_three_axis.rs` (gyro 1e-5 rad/√s
+//! with a 5 deg/h bias, star tracker 5 arcsec, sun and magnetometer directions).
+
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests may panic
+
+use aocs::fsw::attitude::Quaternion;
+use aocs::fsw::events::EventKind;
+use aocs::fsw::fsw::{Fsw, FswConfig, Navigation, Reading, SensorFrame, StepOutput, Telecommand};
+use aocs::fsw::modes::fdir::{Detection, MonitorConfig};
+use aocs::fsw::modes::{Fault, ModeId};
+use aocs::plant::dynamics::{RigidBody, RigidBodyConfig, WheelConfig, to_scalar_last};
+use aocs::plant::environment::{TiltedDipole, TiltedDipoleConfig, magnetic_torque};
+use aocs::plant::ephemeris;
+use aocs::plant::orbit::{CentralBody, Elements, OrbitState, propagate_two_body};
+use aocs::plant::rng::NoiseStream;
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+const ARCSEC: f64 = DEG / 3600.0;
+/// Fine-pointing settling before any fault is injected [s].
+const SETTLE: f64 = 300.0;
+
+/// The faults the harness can inject.
+#[derive(Debug, Clone, Copy, Default)]
+struct Injected {
+    /// Added to the gyro output [rad/s].
+    gyro_jump: Vector3<f64>,
+    /// Gyro reports invalid.
+    gyro_dead: bool,
+    /// Star tracker reports invalid.
+    tracker_dead: bool,
+    /// This wheel's motor delivers no torque.
+    wheel_dead: Option<usize>,
+}
+
+struct Sim {
+    body: RigidBody,
+    orbit: OrbitState,
+    field: TiltedDipole,
+    fsw: Fsw,
+    noise: NoiseStream,
+    bias: Vector3<f64>,
+    fault: Injected,
+    t: f64,
+    dt: f64,
+}
+
+impl Sim {
+    /// At rest 1 deg from the fine-pointing target, commanded to `fine_pointing`.
+    fn new(config: FswConfig) -> Self {
+        let set = config.wheels.unwrap().set;
+        let wheels = (0..set.count)
+            .map(|i| WheelConfig {
+                axis_body: Vector3::from(set.axes[i]),
+                spin_inertia: 0.05,
+                initial_speed: 0.0,
+                max_motor_torque: Some(0.2),
+            })
+            .collect();
+        let body = RigidBody::try_new(RigidBodyConfig {
+            inertia: Matrix3::from_diagonal(&Vector3::new(120.0, 100.0, 80.0)),
+            wheels,
+            initial_attitude: UnitQuaternion::from_euler_angles(0.5 * DEG, -0.5 * DEG, 0.5 * DEG),
+            initial_rate: Vector3::zeros(),
+            ..RigidBodyConfig::default()
+        })
+        .unwrap();
+        let elements = Elements {
+            semi_major_axis: 7.078e6,
+            eccentricity: 0.0,
+            inclination: 98.2 * DEG,
+            raan: 30.0 * DEG,
+            arg_perigee: 0.0,
+            mean_anomaly: 0.0,
+        };
+        let orbit = Elements::try_new(elements).unwrap().to_state(CentralBody::SIDI.mu);
+        let mut sim = Self {
+            body,
+            orbit,
+            field: TiltedDipole::try_new(TiltedDipoleConfig::default()).unwrap(),
+            fsw: Fsw::try_new(config).unwrap(),
+            noise: NoiseStream::new(7, 0),
+            bias: Vector3::new(5.0, -3.0, 4.0) * DEG / 3600.0,
+            fault: Injected::default(),
+            t: 0.0,
+            dt: config.period,
+        };
+        sim.step(&[Telecommand::GoToMode(ModeId::FinePointing)]);
+        sim
+    }
+
+    fn frame(&mut self) -> SensorFrame {
+        let a = self.body.dcm_body_from_inertial();
+        let q_true = self.attitude();
+        let sun_i = ephemeris::sun_direction(self.t);
+        let b_i = self.field.field_inertial(&self.orbit.position, self.t);
+        let st_noise = Quaternion::from_parts(&aocs::fsw::Vector3::from(self.noise.normal3(5.0 * ARCSEC) * 0.5), 1.0);
+        let gyro = self.body.body_rate() + self.bias + self.fault.gyro_jump + self.noise.normal3(1e-5 / self.dt.sqrt());
+        let mut frame = SensorFrame {
+            time: self.t,
+            gyro: Reading { valid: !self.fault.gyro_dead, value: gyro },
+            star_tracker: Reading { valid: !self.fault.tracker_dead, value: q_true * st_noise },
+            sun: Reading::valid(a * sun_i + self.noise.normal3(0.05 * DEG)),
+            coarse_sun: Reading::valid(a * sun_i + self.noise.normal3(1.0 * DEG)),
+            magnetometer: Reading::valid(a * b_i + self.noise.normal3(1e-7)),
+            navigation: Reading::valid(Navigation {
+                position: self.orbit.position,
+                velocity: self.orbit.velocity,
+                sun_direction: sun_i,
+                magnetic_field: b_i,
+            }),
+            ..SensorFrame::default()
+        };
+        for (r, w) in frame.wheel_speed.iter_mut().zip(self.body.wheel_speeds()) {
+            *r = Reading::valid(*w);
+        }
+        frame
+    }
+
+    fn step(&mut self, tcs: &[Telecommand]) -> StepOutput {
+        let frame = self.frame();
+        let out = self.fsw.step(&frame, tcs);
+        let b_body = self.body.dcm_body_from_inertial() * self.field.field_inertial(&self.orbit.position, self.t);
+        let torque = magnetic_torque(&out.commands.dipole, &b_body);
+        let mut motor = out.commands.wheel_torque;
+        if let Some(w) = self.fault.wheel_dead {
+            motor[w] = 0.0;
+        }
+        self.body.step(self.dt, &motor[..4], &torque);
+        self.orbit = propagate_two_body(&self.orbit, self.dt, CentralBody::SIDI.mu).unwrap();
+        self.t += self.dt;
+        out
+    }
+
+    fn attitude(&self) -> Quaternion {
+        Quaternion { q: to_scalar_last(&self.body.attitude()) }
+    }
+
+    /// Euler-axis angle between the true attitude and the FSW's target [rad].
+    fn pointing_error(&self, out: &StepOutput) -> f64 {
+        self.attitude().error_to(&out.telemetry.target).angle()
+    }
+
+    /// Runs `duration` [s] with no telecommand, calling `each` on every output.
+    fn run(&mut self, duration: f64, mut each: impl FnMut(&Self, &StepOutput)) -> StepOutput {
+        let end = self.t + duration - 0.5 * self.dt;
+        let mut out = self.step(&[]);
+        each(self, &out);
+        while self.t < end {
+            out = self.step(&[]);
+            each(self, &out);
+        }
+        out
+    }
+}
+
+/// Detections logged in `out`.
+fn detections(out: &StepOutput) -> impl Iterator<Item = Detection> + '_ {
+    out.telemetry.events.iter().filter_map(|e| match e.kind {
+        EventKind::FaultDetected(d) => Some(d),
+        _ => None,
+    })
+}
+
+/// Fine pointing for [`SETTLE`] s with no detection at all; returns the last output.
+fn settle(sim: &mut Sim) -> StepOutput {
+    let out = sim.run(SETTLE, |_, out| {
+        assert!(
+            detections(out).next().is_none(),
+            "false alarm at {} s: {:?}",
+            out.telemetry.time,
+            out.telemetry.events
+        );
+    });
+    assert_eq!(out.telemetry.mode, ModeId::FinePointing);
+    assert!(sim.pointing_error(&out) < 0.01 * DEG, "not settled: {} deg", sim.pointing_error(&out) / DEG);
+    out
+}
+
+/// `τ ln(R / (R − r_th)) + P + 2 Δt` [s] for a residual step R above the threshold.
+fn detection_bound(m: &MonitorConfig, step: f64, period: f64) -> f64 {
+    assert!(step > m.threshold);
+    m.time_constant * (step / (step - m.threshold)).ln() + m.persistence + 2.0 * period
+}
+
+/// Runs until `fault` is detected (at most `limit` s); returns the detection and its delay
+/// after the injection time `t0`.
+fn await_detection(sim: &mut Sim, fault: Fault, t0: f64, limit: f64) -> (Detection, f64) {
+    let mut found = None;
+    sim.run(limit, |_, out| {
+        for d in detections(out) {
+            assert_eq!(d.fault, fault, "other detection: {d:?}");
+            found.get_or_insert((d, out.telemetry.time - t0));
+        }
+    });
+    found.unwrap_or_else(|| panic!("{} not detected within {limit} s", fault.name()))
+}
+
+#[test]
+fn gyro_bias_jump_is_flagged_within_its_bound_and_the_bias_re_estimated() {
+    let config = FswConfig::example_three_axis();
+    let check = config.fdir.gyro_check.unwrap();
+    let jump = Vector3::new(0.0, 0.5 * DEG, 0.0);
+    let bound = detection_bound(&check, jump.norm(), config.period);
+    let mut sim = Sim::new(config);
+    settle(&mut sim);
+    let t0 = sim.t;
+    sim.fault.gyro_jump = jump;
+    let (d, delay) = await_detection(&mut sim, Fault::GyroDisagreement, t0, 2.0 * bound);
+    println!(
+        "gyro bias jump 0.5 deg/s: flagged after {delay:.2} s (bound {bound:.2} s), residual {:.3} deg/s vs {:.3}",
+        d.measured / DEG,
+        d.threshold / DEG
+    );
+    assert!(delay >= check.persistence && delay <= bound, "{delay} s");
+    assert!((d.measured - jump.norm()).abs() < 0.1 * jump.norm(), "residual {} deg/s", d.measured / DEG);
+
+    // Recovery: the estimator's bias now includes the jump and fine pointing holds.
+    let mut worst = 0.0f64;
+    let out = sim.run(600.0, |s, out| {
+        if out.telemetry.time - t0 > 300.0 {
+            worst = worst.max(s.pointing_error(out));
+        }
+    });
+    let bias_error = (out.telemetry.gyro_bias - (sim.bias + jump)).norm();
+    println!(
+        "after the jump: bias error {:.4} deg/h, worst pointing error 300-600 s after {:.4} deg",
+        bias_error / DEG * 3600.0,
+        worst / DEG
+    );
+    assert_eq!(out.telemetry.mode, ModeId::FinePointing);
+    assert!(bias_error < 0.01 * jump.norm(), "bias error {} deg/s", bias_error / DEG);
+    assert!(worst < 0.01 * DEG, "{} deg", worst / DEG);
+}
+
+#[test]
+fn gyro_dropout_falls_back_to_safe_which_holds_the_sun_on_star_tracker_rates() {
+    let mut config = FswConfig::example_three_axis();
+    let fine = config.sequence.rules_mut(ModeId::FinePointing).unwrap();
+    fine.safe_on.set(Fault::GyroDropout, true);
+    fine.fault_hold = 0.0;
+    let gap = config.fdir.dropout.gyro.unwrap();
+    // The last valid sample is one cycle before the injection, so the gap is exceeded
+    // between one cycle before `gap` and one after it; two cycles of margin.
+    let bound = gap + 2.0 * config.period;
+    let sun_axis = config.sun_pointing.body_axis;
+    let mut sim = Sim::new(config);
+    settle(&mut sim);
+    let t0 = sim.t;
+    sim.fault.gyro_dead = true;
+    let (d, delay) = await_detection(&mut sim, Fault::GyroDropout, t0, 2.0 * bound);
+    println!("gyro dropout: flagged after {delay:.2} s (bound {bound:.2} s), gap {:.2} s", d.measured);
+    assert!(delay >= gap - sim.dt - 1e-9 && delay <= bound, "{delay} s");
+    let out = sim.step(&[]);
+    assert_eq!(out.telemetry.mode, ModeId::Safe);
+
+    // Safe mode points -X_B at the sun on star-tracker-derived rates.
+    let out = sim.run(1500.0, |_, _| {});
+    let sun_body = sim.body.dcm_body_from_inertial() * ephemeris::sun_direction(sim.t);
+    let angle = sun_body.angle(&Vector3::from(sun_axis));
+    let rate = sim.body.body_rate().norm();
+    println!("safe on star-tracker rates: sun off -X_B by {:.3} deg, body rate {:.4} deg/s", angle / DEG, rate / DEG);
+    assert_eq!(out.telemetry.mode, ModeId::Safe);
+    assert!(out.telemetry.faults.contains(Fault::GyroDropout));
+    assert!(angle < 1.0 * DEG && rate < 0.05 * DEG);
+}
+
+#[test]
+fn star_tracker_outage_is_flagged_fine_pointing_continues_on_gyros_and_reacquires() {
+    let config = FswConfig::example_three_axis();
+    let gap = config.fdir.dropout.star_tracker.unwrap();
+    let bound = gap + 2.0 * config.period;
+    let outage = 2.0 * gap;
+    let mut sim = Sim::new(config);
+    settle(&mut sim);
+    let t0 = sim.t;
+    sim.fault.tracker_dead = true;
+    let (_, delay) = await_detection(&mut sim, Fault::StarTrackerDropout, t0, bound + 1.0);
+    println!("star tracker outage: flagged after {delay:.2} s (bound {bound:.2} s)");
+    assert!(delay >= gap - sim.dt - 1e-9 && delay <= bound, "{delay} s");
+    let mut worst = 0.0f64;
+    sim.run(outage - delay, |s, out| {
+        assert_eq!(out.telemetry.mode, ModeId::FinePointing);
+        worst = worst.max(s.pointing_error(out));
+    });
+    sim.fault.tracker_dead = false;
+    let mut cleared = false;
+    let mut after = 0.0f64;
+    let out = sim.run(300.0, |s, out| {
+        cleared |= out.telemetry.events.iter().any(|e| e.kind == EventKind::FaultCleared(Fault::StarTrackerDropout));
+        if out.telemetry.time - t0 > outage + 100.0 {
+            after = after.max(s.pointing_error(out));
+        }
+    });
+    println!(
+        "{outage:.0} s outage on gyros: worst pointing error {:.4} deg; 100-300 s after re-acquisition {:.4} deg",
+        worst / DEG,
+        after / DEG
+    );
+    assert!(cleared && !out.telemetry.faults.contains(Fault::StarTrackerDropout));
+    assert_eq!(out.telemetry.mode, ModeId::FinePointing);
+    assert!(worst < 0.05 * DEG, "{} deg on gyros", worst / DEG);
+    assert!(after < 0.01 * DEG, "{} deg after re-acquisition", after / DEG);
+}
+
+#[test]
+fn wheel_failure_mid_pointing_is_isolated_and_three_wheels_restore_pointing() {
+    let config = FswConfig::example_three_axis();
+    let check = config.fdir.wheel_check.unwrap();
+    // A 10 deg re-pointing keeps wheel 0 commanded well above this while the fault
+    // develops (checked below): it sets the residual step of the bound.
+    let commanded = 0.04;
+    let bound = detection_bound(&check, commanded, config.period);
+    // The pointing law's linear settling from 10 deg to the 0.01 deg limit, ln(1000) /
+    // (ζ ωn) (77 s for ζ = 0.9, ωn = 0.1 rad/s), with 50 % margin for three wheels.
+    let limit = 0.01 * DEG;
+    let p = config.pointing;
+    let recovery = 1.5 * (10.0 * DEG / limit).ln() / (p.damping * p.natural_frequency);
+    let mut sim = Sim::new(config);
+    let start = settle(&mut sim);
+    let target =
+        start.telemetry.target * Quaternion::from_axis_angle(&aocs::fsw::Vector3::new(1.0, 1.0, 0.0), 10.0 * DEG);
+    sim.step(&[Telecommand::PointAt(target)]);
+    sim.run(2.0, |_, _| {});
+    let t0 = sim.t;
+    sim.fault.wheel_dead = Some(0);
+    let mut found = None;
+    let mut min_command = f64::INFINITY;
+    sim.run(2.0 * bound, |_, out| {
+        for d in detections(out) {
+            found.get_or_insert((d, out.telemetry.time - t0));
+        }
+        // The commands applied while the fault develops (from the isolation on, 0).
+        if found.is_none() {
+            min_command = min_command.min(out.commands.wheel_torque[0].abs());
+        }
+    });
+    let (d, delay) = found.expect("wheel failure not detected");
+    println!(
+        "wheel 0 dead: flagged after {delay:.2} s (bound {bound:.2} s), residual {:.3} N m vs {:.3}, command >= {min_command:.3} N m",
+        d.measured, d.threshold
+    );
+    assert!(min_command >= commanded, "wheel 0 commanded only {min_command} N m");
+    assert_eq!((d.fault, d.unit), (Fault::WheelFailure, 0));
+    assert!(delay >= check.persistence && delay <= bound, "{delay} s");
+
+    // Three wheels: wheel 0 no longer commanded, the 10 deg re-pointing completes and the
+    // error stays below the limit from `recovery` s after the failure.
+    let mut settled_at = None;
+    let out = sim.run(recovery + 300.0, |s, out| {
+        assert_eq!(out.commands.wheel_torque[0], 0.0);
+        let e = s.pointing_error(out);
+        let since = out.telemetry.time - t0;
+        if e < limit {
+            settled_at.get_or_insert(since);
+        } else {
+            settled_at = None;
+        }
+        assert!(since < recovery || e < limit, "{} deg at {since:.0} s", e / DEG);
+    });
+    println!(
+        "three wheels: pointing error below 0.01 deg for good {:.0} s after the failure (limit {recovery:.0} s)",
+        settled_at.unwrap()
+    );
+    assert_eq!(out.telemetry.mode, ModeId::FinePointing);
+    assert!(out.telemetry.faults.contains(Fault::WheelFailure));
+}
