@@ -3,7 +3,7 @@
 //! moves the estimate 2.9 deg off, after which the innovation gate rejected every
 //! star-tracker update for ever. The re-acquisition detector now re-initialises the
 //! estimator from the star tracker once it has been rejected for `reacquire_after`.
-#![allow(clippy::unwrap_used)] // tests may panic
+#![allow(clippy::unwrap_used, clippy::expect_used)] // tests may panic
 
 use aocs_fsw::Vector3;
 use aocs_fsw::attitude::{Quaternion, propagate};
