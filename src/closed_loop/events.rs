@@ -68,6 +68,10 @@ pub fn fsw_events(output: &StepOutput, out: &mut Outputs<'_>) -> Result<(), RunE
                 });
                 log(out, t, "fault", "warning", f.name().to_owned(), reason)?;
             }
+            EventKind::FaultDetected(d) => {
+                let reason = format!("unit {}: measured {:e} against threshold {:e}", d.unit, d.measured, d.threshold);
+                log(out, t, "fault_detected", "warning", d.fault.name().to_owned(), reason)?;
+            }
             EventKind::FaultCleared(f) => log(out, t, "fault", "info", f.name().to_owned(), "cleared".to_owned())?,
             EventKind::TelecommandAccepted => {
                 log(out, t, "telecommand", "info", "accepted".to_owned(), String::new())?;

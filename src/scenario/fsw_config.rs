@@ -9,6 +9,7 @@ use aocs_fsw::fsw::{
     EstimatorConfig, Fsw, FswConfig, InputLimits, PointingConfig, RateDampingConfig, SlewLimits, SunPointingConfig,
     UnloadingConfig, WheelsConfig,
 };
+use aocs_fsw::modes::fdir::FdirConfig;
 use aocs_fsw::modes::{
     Fault, FaultFlags, Guard, ModeId, ModeRules, Sensor, SensorStatus, SequenceConfig, Timeout, Transition,
 };
@@ -286,6 +287,7 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
         engine: None,
         momentum_wheel: None,
         spin: None,
+        fdir: FdirConfig::default(),
     };
     if config.unloading.is_some() && (config.wheels.is_none() || config.max_dipole.is_none()) {
         return Err((at("fsw.unloading"), "needs three or more spacecraft.wheels and spacecraft.torquers".to_owned()));

@@ -9,6 +9,7 @@ use crate::attitude::Quaternion;
 use crate::capacity::MAX_WHEELS;
 use crate::error::{ConfigError, Problem, positive, positive3};
 use crate::estimation::MekfConfig;
+use crate::modes::fdir::FdirConfig;
 use crate::modes::{SensorStatus, SequenceConfig};
 use crate::momentum::{MagneticUnloadingConfig, NullSpaceConfig, NullSpaceTarget, UnloadTriggerConfig};
 
@@ -169,6 +170,9 @@ pub struct FswConfig {
     pub momentum_wheel: Option<MomentumWheelConfig>,
     /// Spin-stabilised modes, if any.
     pub spin: Option<SpinConfig>,
+    /// Fault detectors (gyro, dropouts, wheels, star-tracker re-acquisition); the wheel
+    /// check is inactive without wheels.
+    pub fdir: FdirConfig,
 }
 
 impl FswConfig {
@@ -207,6 +211,7 @@ impl FswConfig {
             self.engine.as_ref(),
             self.momentum_wheel.as_ref(),
             self.spin.as_ref(),
-        )
+        )?;
+        self.fdir.validate()
     }
 }

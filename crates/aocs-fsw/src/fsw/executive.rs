@@ -3,6 +3,7 @@
 
 use super::bias_modes::BiasLoops;
 use super::burn::BurnMonitor;
+use super::fault_response::{FaultResponse, Recovery};
 use super::spin_modes::SpinControl;
 use super::thruster_chain::{Modulation, ThrusterChain};
 use super::{
@@ -59,6 +60,7 @@ pub struct Fsw {
     entered: Option<ModeId>,
     /// The sun modes fly the direct sun-sensor law: entered without an attitude fix.
     pub(super) sun_direct: bool,
+    fault_response: FaultResponse,
 }
 
 /// Which actuators realise a control torque.
@@ -150,6 +152,7 @@ impl Fsw {
             spin,
             entered: None,
             sun_direct: false,
+            fault_response: FaultResponse::default(),
             config,
         })
     }
@@ -174,7 +177,8 @@ impl Fsw {
     pub fn step(&mut self, frame: &SensorFrame, telecommands: &[Telecommand]) -> StepOutput {
         let mut events = EventList::default();
         let mut checked = check_frame(frame, self.clock, self.config.period, &self.config.input_limits);
-        let now = self.advance_clock(frame.time, checked.dt);
+        let now = checked.frame.time;
+        self.clock = Some(now);
         self.correct_sun_bias(&mut checked);
         self.apply_telecommands(telecommands, now, &mut events);
         self.activate_pending(now, &mut events);
@@ -184,6 +188,10 @@ impl Fsw {
         let (speeds, wheel_fault) = wheel_speeds(&checked, |i| i < count || momentum_wheel == Some(i));
         let mut faults = self.mask_faults(checked.faults);
         faults.set(Fault::WheelInvalid, wheel_fault);
+        let recovery = Recovery { estimator: &mut self.estimator, actuators: &mut self.actuators };
+        let detected =
+            self.fault_response.step(&self.config, &checked, updates, recovery, now, self.faults, &mut events);
+        faults.0 |= detected.0;
         self.record_fault_edges(faults, now, &mut events);
 
         let before = self.manager.mode();
@@ -200,6 +208,7 @@ impl Fsw {
         }
         let field = checked.frame.magnetometer.valid.then_some(&checked.frame.magnetometer.value);
         let commands = self.command(mode, &control, &speeds, field);
+        self.fault_response.commanded(&commands.wheel_torque);
         if let (Some(b), true) = (self.burn.as_mut(), commands.engine_on) {
             b.fire(self.config.period);
         }
@@ -275,17 +284,6 @@ impl Fsw {
         h
     }
 
-    /// The on-board clock: the frame time when it advances, else the last time plus `dt`.
-    fn advance_clock(&mut self, time: f64, dt: f64) -> f64 {
-        let now = match self.clock {
-            Some(last) if !(time.is_finite() && time > last) => last + dt,
-            _ if time.is_finite() => time,
-            _ => dt,
-        };
-        self.clock = Some(now);
-        now
-    }
-
     /// Removes the ground-loaded sun-sensor bias: `s_true ≈ s_meas + δ × s_meas`.
     fn correct_sun_bias(&self, checked: &mut CheckedFrame) {
         let d = self.parameters.sun_sensor_bias;
@@ -327,7 +325,11 @@ impl Fsw {
                 Ok(())
             }
             Telecommand::SetWheelHealth { wheel, healthy } => {
-                self.actuators.set_wheel_failed(usize::from(wheel), !healthy).map_err(|_| Rejection::InvalidArgument)
+                self.actuators
+                    .set_wheel_failed(usize::from(wheel), !healthy)
+                    .map_err(|_| Rejection::InvalidArgument)?;
+                self.fault_response.wheel_declared(usize::from(wheel));
+                Ok(())
             }
             Telecommand::LoadParameters { activate_at, table } => {
                 if !activate_at.is_finite() {

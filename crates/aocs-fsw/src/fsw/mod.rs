@@ -9,6 +9,7 @@ mod config;
 mod example_config;
 mod example_geo;
 mod executive;
+mod fault_response;
 mod input_check;
 mod mission_config;
 mod mode_laws;
