@@ -10,50 +10,23 @@
 //! fsw_hostile_input -- --nocapture`.
 #![allow(clippy::unwrap_used, clippy::indexing_slicing, clippy::panic)] // tests may panic
 
+mod support;
 use aocs_fsw::Vector3;
 use aocs_fsw::attitude::{Quaternion, propagate};
 use aocs_fsw::capacity::MAX_WHEELS;
 use aocs_fsw::fsw::{
     EarthAngles, Fsw, FswConfig, Navigation, ParameterTable, Reading, SensorFrame, StepOutput, Telecommand,
 };
-use aocs_fsw::modes::{Fault, ModeId, ModeRules};
+use aocs_fsw::modes::{Fault, ModeId};
 use proptest::collection::vec;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 use std::sync::atomic::{AtomicUsize, Ordering};
+use support::configs;
 
 /// Cases and steps per case: 500 x 200 = 100,000 `Fsw::step` calls.
 const CASES: u32 = 500;
 const STEPS: usize = 200;
-
-/// The modes this build implements (`fsw::executive::IMPLEMENTED`).
-const IMPLEMENTED: [ModeId; 10] = [
-    ModeId::Standby,
-    ModeId::RateDamping,
-    ModeId::SunAcquisition,
-    ModeId::SunPointing,
-    ModeId::EarthAcquisition,
-    ModeId::GeoEarthAcquisition,
-    ModeId::FinePointing,
-    ModeId::Slew,
-    ModeId::Safe,
-    ModeId::GyroCalibration,
-];
-
-/// The example configuration with every implemented mode enabled (the extra ones
-/// terminal, falling back to `safe` on the rate limit) and an earth sensor fitted.
-fn all_modes_config() -> FswConfig {
-    let mut c = FswConfig::example_three_axis();
-    c.fitted_sensors.earth = true;
-    let fallback = c.sequence.rules(ModeId::RateDamping);
-    for m in IMPLEMENTED {
-        let rules = c.sequence.rules_mut(m).unwrap();
-        if !rules.enabled {
-            *rules = ModeRules { enabled: true, terminal: true, transitions: [None; 4], timeout: None, ..fallback };
-        }
-    }
-    c
-}
 
 /// A value that is mostly `nominal` and otherwise a special or arbitrary float.
 fn hostile(nominal: impl Strategy<Value = f64> + 'static) -> BoxedStrategy<f64> {
@@ -281,9 +254,9 @@ fn steps() -> impl Strategy<Value = Steps> {
     prop_oneof![vec((clock(), random, telecommands()), STEPS), vec((clock(), corrupted, telecommands()), STEPS)]
 }
 
-/// One case: which configuration, the truth of coherent frames, and the steps.
-fn case() -> impl Strategy<Value = (bool, Truth, Steps)> {
-    (any::<bool>(), truth(), steps())
+/// One case: which of [`configs`], the truth of coherent frames, and the steps.
+fn case() -> impl Strategy<Value = (usize, Truth, Steps)> {
+    (0usize..6, truth(), steps())
 }
 
 fn finite(name: &str, xs: &[f64]) -> Result<(), TestCaseError> {
@@ -294,9 +267,10 @@ fn finite(name: &str, xs: &[f64]) -> Result<(), TestCaseError> {
 /// Every command within its configured limit, every telemetry value finite.
 fn check_output(out: &StepOutput, c: &FswConfig) -> Result<(), TestCaseError> {
     let cmd = &out.commands;
-    let w = c.wheels.unwrap().set;
     for (i, t) in cmd.wheel_torque.iter().enumerate() {
-        let max = if i < w.count { w.max_torque[i] } else { 0.0 };
+        let reaction = c.wheels.filter(|w| i < w.set.count).map(|w| w.set.max_torque[i]);
+        let momentum = c.momentum_wheel.filter(|w| w.index == i).map(|w| w.max_torque);
+        let max = reaction.or(momentum).unwrap_or(0.0);
         prop_assert!(t.is_finite() && t.abs() <= max, "wheel {i} torque {t} beyond {max}");
     }
     let max_dipole = c.max_dipole.unwrap_or(0.0);
@@ -364,16 +338,17 @@ fn seed() -> u64 {
 fn any_frame_and_telecommand_sequence_gives_finite_commands_within_limits() {
     let seed = seed();
     println!("PROPTEST_RNG_SEED={seed}");
-    let configs = [FswConfig::example_three_axis(), all_modes_config()];
+    let configs = configs();
     let executed = AtomicUsize::new(0);
     let tracked = AtomicUsize::new(0);
+    let with_tracker = AtomicUsize::new(0);
     let visits: [AtomicUsize; ModeId::COUNT] = core::array::from_fn(|_| AtomicUsize::new(0));
     let config =
         Config { cases: CASES, rng_seed: RngSeed::Fixed(seed), failure_persistence: None, ..Config::default() };
     let mut runner = TestRunner::new(config);
     let start = std::time::Instant::now();
-    let result = runner.run(&case(), |(all_modes, truth, steps)| {
-        let c = configs[usize::from(all_modes)];
+    let result = runner.run(&case(), |(index, truth, steps)| {
+        let c = configs[index];
         let mut fsw = Fsw::try_new(c).unwrap();
         let (mut t, mut stamp) = (0.0f64, 0.0f64);
         for (clock, source, tcs) in steps {
@@ -411,6 +386,9 @@ fn any_frame_and_telecommand_sequence_gives_finite_commands_within_limits() {
             }
             visits[out.telemetry.mode.index()].fetch_add(1, Ordering::Relaxed);
             executed.fetch_add(1, Ordering::Relaxed);
+            if c.fitted_sensors.star_tracker {
+                with_tracker.fetch_add(1, Ordering::Relaxed);
+            }
             if out.telemetry.updates.star_tracker {
                 tracked.fetch_add(1, Ordering::Relaxed);
             }
@@ -423,7 +401,7 @@ fn any_frame_and_telecommand_sequence_gives_finite_commands_within_limits() {
     }
     let steps = executed.load(Ordering::Relaxed);
     println!("{steps} steps in {elapsed:.1} s; steps per mode:");
-    for m in IMPLEMENTED {
+    for m in ModeId::ALL {
         let n = visits[m.index()].load(Ordering::Relaxed);
         println!("  {:<24} {n}", m.name());
         assert!(n > 0, "{} never ran", m.name());
@@ -432,5 +410,6 @@ fn any_frame_and_telecommand_sequence_gives_finite_commands_within_limits() {
     // The coherent cases drive the estimator into tracking (not only the reject paths).
     let tracked = tracked.load(Ordering::Relaxed);
     println!("star-tracker updates accepted in {tracked} steps");
-    assert!(tracked > steps / 4, "{tracked} tracked steps");
+    let with_tracker = with_tracker.load(Ordering::Relaxed);
+    assert!(tracked > with_tracker / 4, "{tracked} tracked of {with_tracker} steps with a star tracker");
 }

@@ -3,6 +3,7 @@
 #![allow(unsafe_code)] // the counting global allocator below is test-only
 #![allow(clippy::unwrap_used, clippy::indexing_slicing)] // tests may panic
 
+mod support;
 use aocs_fsw::Vector3;
 use aocs_fsw::attitude::Quaternion;
 use aocs_fsw::fsw::{Fsw, FswConfig, Navigation, Reading, SensorFrame, Telecommand};
@@ -62,15 +63,24 @@ fn frame(t: f64) -> SensorFrame {
 
 #[test]
 fn ten_thousand_steps_over_every_mode_allocate_nothing() {
-    let mut fsw = Fsw::try_new(FswConfig::example_three_axis()).unwrap();
-    let modes = [ModeId::RateDamping, ModeId::SunAcquisition, ModeId::FinePointing, ModeId::Slew, ModeId::Safe];
+    // The example missions with every mode each can fly enabled: together they fly all
+    // nineteen. Each is commanded through its modes in turn, 10,000 steps in all.
+    let configs: Vec<FswConfig> = support::configs().into_iter().skip(1).step_by(2).collect();
+    let plan: Vec<(FswConfig, ModeId)> = configs
+        .iter()
+        .flat_map(|c| ModeId::ALL.into_iter().filter(|m| c.sequence.is_enabled(*m)).map(|m| (*c, m)))
+        .collect();
+    let per_mode = 10_000 / plan.len() as u32;
     let mut seen = [false; ModeId::COUNT];
     let mut finite = true;
+    let mut fsws: Vec<Fsw> = configs.iter().map(|c| Fsw::try_new(*c).unwrap()).collect();
     let before = allocations();
-    for k in 0..10_000u32 {
+    for k in 0..per_mode * plan.len() as u32 {
+        let (config, mode) = plan[(k / per_mode) as usize];
+        let fsw = fsws.iter_mut().find(|f| *f.config() == config).unwrap();
         let t = f64::from(k) * 0.1;
-        let tc = [Telecommand::GoToMode(modes[(k / 2000) as usize % modes.len()])];
-        let tcs: &[Telecommand] = if k % 2000 == 0 { &tc } else { &[] };
+        let tc = [Telecommand::GoToMode(mode)];
+        let tcs: &[Telecommand] = if k % per_mode == 0 { &tc } else { &[] };
         let out = fsw.step(&frame(t), tcs);
         seen[out.telemetry.mode.index()] = true;
         finite &= out.commands.wheel_torque.iter().all(|x| x.is_finite())
@@ -83,7 +93,7 @@ fn ten_thousand_steps_over_every_mode_allocate_nothing() {
     assert_eq!(allocations() - before, 1);
     drop(boxed);
     assert!(finite);
-    for m in modes {
+    for m in ModeId::ALL {
         assert!(seen[m.index()], "{} never ran", m.name());
     }
 }
@@ -111,7 +121,8 @@ fn construction_rejects_what_it_cannot_fly() {
     let mut c = FswConfig::example_three_axis();
     c.sequence.rules_mut(ModeId::Normal).unwrap().enabled = true;
     c.sequence.rules_mut(ModeId::Normal).unwrap().terminal = true;
-    assert!(Fsw::try_new(c).is_err(), "normal is not implemented in this build");
+    c.sequence.rules_mut(ModeId::Normal).unwrap().max_rate = Some(0.1);
+    assert_eq!(Fsw::try_new(c).unwrap_err().parameter, "normal", "normal needs a momentum wheel");
 
     let mut c = FswConfig::example_three_axis();
     c.wheels.as_mut().unwrap().set.axes[3] = c.wheels.unwrap().set.axes[1];

@@ -256,6 +256,10 @@ impl Fsw {
         if let Some(jets) = control.jets {
             out.thruster_on_time = jets;
         }
+        // On-times come from pulse timing that can round one ulp past the cycle; the bus
+        // contract is [0, period].
+        let period = self.config.period;
+        out.thruster_on_time = out.thruster_on_time.map(|t| if t.is_finite() { t.clamp(0.0, period) } else { 0.0 });
         if let (Some(w), Some(t)) = (&self.config.momentum_wheel, control.wheel_torque)
             && let Some(slot) = out.wheel_torque.get_mut(w.index)
         {
