@@ -156,9 +156,23 @@ pub struct Slew {
     pub max_rate_deg_s: f64,
     /// Eigen-axis acceleration limit [deg/s²].
     pub max_acceleration_deg_s2: f64,
+    /// Fly the per-axis quasi-time-optimal law (Sidi §7.6) instead of the profile, with
+    /// the pointing gains' ωn and ξ in the linear range and the pointing torque limit as
+    /// T_max.
+    pub time_optimal: bool,
+    /// Margin factor p of the switching curve (Eq. 7.6.23) [-].
+    pub time_optimal_margin: f64,
+    /// Largest loop delay Δt compensated (Eq. 7.6.23) [s].
+    pub time_optimal_delay_s: f64,
 }
 
-defaults!(Slew { max_rate_deg_s: 1.0, max_acceleration_deg_s2: 0.05 });
+defaults!(Slew {
+    max_rate_deg_s: 1.0,
+    max_acceleration_deg_s2: 0.05,
+    time_optimal: false,
+    time_optimal_margin: 0.0,
+    time_optimal_delay_s: 0.0,
+});
 
 /// Wheel saturation handling.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

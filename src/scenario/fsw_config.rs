@@ -14,6 +14,7 @@ use aocs_fsw::modes::{
     Fault, FaultFlags, Guard, ModeId, ModeRules, Sensor, SensorStatus, SequenceConfig, Timeout, Transition,
 };
 use aocs_fsw::momentum::{MagneticUnloadingConfig, NullSpaceTarget, UnloadTriggerConfig};
+use aocs_fsw::slew::ThreeAxisTimeOptimalConfig;
 
 use super::consistency::Failure;
 use super::edge::ScenarioFile;
@@ -281,6 +282,14 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
         slew: SlewLimits {
             max_rate: deg(f.slew.max_rate_deg_s),
             max_acceleration: deg(f.slew.max_acceleration_deg_s2),
+            time_optimal: f.slew.time_optimal.then_some(ThreeAxisTimeOptimalConfig {
+                inertia: Vector3::new(j[0][0], j[1][1], j[2][2]),
+                torque_max: v3(f.pointing.torque_limit_nm),
+                wn: f.pointing.natural_frequency_rad_s,
+                zeta: f.pointing.damping,
+                margin: f.slew.time_optimal_margin,
+                delay: f.slew.time_optimal_delay_s,
+            }),
         },
         initial_target: quaternion_321(f.initial_target_euler_deg.map(deg)),
         thrusters: None,

@@ -12,6 +12,7 @@ use crate::estimation::MekfConfig;
 use crate::modes::fdir::FdirConfig;
 use crate::modes::{SensorStatus, SequenceConfig};
 use crate::momentum::{MagneticUnloadingConfig, NullSpaceConfig, NullSpaceTarget, UnloadTriggerConfig};
+use crate::slew::ThreeAxisTimeOptimalConfig;
 
 /// Attitude determination: the filter and the noise of each attitude sensor.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -120,7 +121,10 @@ pub struct SunPointingConfig {
     pub search_rate: Vector3,
 }
 
-/// Rate and acceleration limits of profiled slews (the `slew` mode).
+/// How the `slew` mode turns to its target: a profiled eigen-axis slew within rate and
+/// acceleration limits (the default), or, with `time_optimal`, the per-axis
+/// quasi-time-optimal law of Sidi §7.6 (bang-bang on the switching curve of
+/// Eq. 7.6.21 with the delay compensation of Eq. 7.6.23, linear near the target).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SlewLimits {
@@ -128,6 +132,9 @@ pub struct SlewLimits {
     pub max_rate: f64,
     /// Eigen-axis acceleration limit [rad/s²].
     pub max_acceleration: f64,
+    /// The per-axis time-optimal law instead of the profile, if set.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub time_optimal: Option<ThreeAxisTimeOptimalConfig>,
 }
 
 /// Everything `Fsw::try_new` needs.

@@ -96,7 +96,7 @@ impl FswConfig {
                 search_rate: Vector3::new(0.0, 0.0, 0.5 * DEG),
             },
             // 78 % of the X-axis torque authority (0.2 N·m / 120 kg·m²) leaves margin for feedback.
-            slew: SlewLimits { max_rate: 3.0 * DEG, max_acceleration: 0.075 * DEG },
+            slew: SlewLimits { max_rate: 3.0 * DEG, max_acceleration: 0.075 * DEG, time_optimal: None },
             initial_target: Quaternion::IDENTITY,
             thrusters: None,
             engine: None,

@@ -132,7 +132,7 @@ impl FswConfig {
             roll_rate: 0.5 * DEG,
             search_rate: Vector3::new(0.0, 0.0, 0.5 * DEG),
         };
-        config.slew = SlewLimits { max_rate: 2.0 * DEG, max_acceleration: 0.2 * DEG };
+        config.slew = SlewLimits { max_rate: 2.0 * DEG, max_acceleration: 0.2 * DEG, time_optimal: None };
         config.initial_target = Quaternion::IDENTITY;
         let pwpf = PwpfConfig { gain: 1.0, time_constant: 0.1, u_on: 0.15, u_off: 0.05, u_max: 10.0 };
         config.thrusters = Some(ThrustersConfig {

@@ -19,6 +19,7 @@ use crate::events::{Event, EventKind, EventList, Rejection};
 use crate::guidance::{Guidance, GuidanceConfig, PointingTarget, Reference};
 use crate::laws::{ErrorLawConfig, FeedForward, LawOutput, LoopShape, PdGains, QuaternionLaw};
 use crate::modes::{Fault, FaultFlags, ModeId, ModeManager};
+use crate::slew::ThreeAxisTimeOptimal;
 
 /// Telecommands processed per cycle; more are rejected with [`Rejection::TooMany`].
 pub const MAX_TELECOMMANDS_PER_STEP: usize = 8;
@@ -45,6 +46,8 @@ pub struct Fsw {
     pub(super) guidance: Guidance,
     pub(super) law: QuaternionLaw,
     pub(super) bdot: Option<Bdot>,
+    /// The per-axis time-optimal slew law, when the `slew` mode flies it (Sidi §7.6).
+    pub(super) time_optimal: Option<ThreeAxisTimeOptimal>,
     pub(super) actuators: Actuators,
     pub(super) target: Quaternion,
     parameters: ActiveParameters,
@@ -123,6 +126,7 @@ impl Fsw {
         let p = config.pointing;
         let law = pointing_law(&config, p.natural_frequency, p.damping)?;
         let bdot = config.rate_damping.bdot.map(Bdot::try_new).transpose()?;
+        let time_optimal = config.slew.time_optimal.map(ThreeAxisTimeOptimal::try_new).transpose()?;
         let target = config.initial_target.try_normalize().unwrap_or(Quaternion::IDENTITY);
         let guidance = Guidance::try_new(GuidanceConfig { target: PointingTarget::Inertial { attitude: target } })?;
         let bias_modulator = config.momentum_wheel.as_ref().map(|w| &w.modulator);
@@ -135,6 +139,7 @@ impl Fsw {
             guidance,
             law,
             bdot,
+            time_optimal,
             actuators,
             target,
             parameters: ActiveParameters {

@@ -7,9 +7,10 @@ use super::thruster_chain::Modulation;
 use super::{CheckedFrame, Fsw};
 use crate::Vector3;
 use crate::capacity::MAX_WHEELS;
-use crate::guidance::{GuidanceInput, PointingTarget, SlewProfile, SlewProfileConfig, orbit_frame};
+use crate::guidance::{GuidanceInput, PointingTarget, Reference, SlewProfile, SlewProfileConfig, orbit_frame};
 use crate::laws::{LawOutput, LawStatus};
 use crate::modes::{FaultFlags, GuardInputs, ModeId};
+use crate::slew::rotation_error;
 
 impl Fsw {
     /// The control of `mode` this cycle (`dt` [s] advances guidance clocks and filters;
@@ -38,6 +39,7 @@ impl Fsw {
             ModeId::StationKeeping | ModeId::Normal => self.bias_control(checked, dt),
             ModeId::SpinUp | ModeId::SpinDeltaV | ModeId::Despin | ModeId::Denutation => self.spin_control(mode),
             ModeId::SpinPrecession => self.precession(checked),
+            ModeId::Slew if self.time_optimal.is_some() => self.time_optimal_slew(h_wheels),
             _ => self.three_axis(mode, checked, dt, h_wheels),
         }
     }
@@ -73,6 +75,31 @@ impl Fsw {
         let mut c = self.pointing(mode, checked, dt);
         c.torque += self.gyroscopic_torque(h_wheels);
         c.route = self.attitude_route();
+        c
+    }
+
+    /// The `slew` mode on the per-axis quasi-time-optimal law (Sidi §7.6): each body
+    /// axis of the rotation error `α e` to the inertial target (with its rate `−ω`, the
+    /// target being at rest) through its own switching curve, plus the gyroscopic
+    /// decoupling.
+    fn time_optimal_slew(&mut self, h_wheels: &Vector3) -> Control {
+        let attitude = self.estimator.attitude();
+        let rate = self.estimator.rate();
+        let error = rotation_error(&attitude, &self.target);
+        let Some(out) = self.time_optimal.as_mut().map(|l| l.step(&error, &-rate)) else {
+            return Control::idle();
+        };
+        let law = LawOutput {
+            error,
+            error_angle: attitude.error_to(&self.target).angle(),
+            relative_rate: rate,
+            unsaturated: out.axes.map(|a| a.unclamped).into(),
+            torque: out.torque,
+            scale: 1.0,
+            ..LawOutput::default()
+        };
+        let mut c = Control::torque(out.torque + self.gyroscopic_torque(h_wheels), law, self.attitude_route());
+        c.reference = Some(Reference::fixed(self.target));
         c
     }
 
