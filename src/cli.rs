@@ -67,6 +67,10 @@ pub struct RunArgs {
     /// No progress line on stderr.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Print the wall time of the run loop (after scenario validation to the last MCAP
+    /// message written) and the real-time factor on stderr; nothing goes into the files.
+    #[arg(long)]
+    pub timing: bool,
     /// Test hook: stop as if interrupted after N dynamics steps.
     #[arg(long, hide = true)]
     pub test_interrupt_after_steps: Option<u64>,
@@ -136,6 +140,7 @@ fn run_command(args: &RunArgs) -> Exit {
             return Exit::BadInput;
         }
     };
+    let timing_start = args.timing.then(std::time::Instant::now);
     if let Some(d) = args.duration
         && !(d.is_finite() && d > 0.0)
     {
@@ -153,6 +158,7 @@ fn run_command(args: &RunArgs) -> Exit {
         quiet: args.quiet,
         interrupt_after_steps: args.test_interrupt_after_steps,
         fail_summary_write: args.test_fail_summary_write,
+        timing_start,
     };
     let dir = run::out_dir(&scenario, &options);
     if let Err((code, message)) = run::prepare_dir(&dir, &args.scenario, args.force) {

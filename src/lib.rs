@@ -18,3 +18,4 @@ pub mod run;
 pub mod scenario;
 pub mod summary;
 pub mod telemetry;
+pub mod timing;

@@ -101,6 +101,9 @@ pub struct RunOptions {
     pub interrupt_after_steps: Option<u64>,
     /// Test hook: fail the summary write with an I/O error.
     pub fail_summary_write: bool,
+    /// `--timing`: when the timed span began (after scenario validation); the loop's
+    /// wall time is printed on stderr once the last MCAP message is written.
+    pub timing_start: Option<std::time::Instant>,
 }
 
 /// The files of a run.
@@ -173,6 +176,7 @@ pub fn execute(
     let mut record = Record::new(criteria.settle, criteria.pointing_after, scenario.edge.spacecraft.thrusters.len());
     let mut progress = Progress::new(scenario.duration(o), options.quiet);
     let mut exit = ExitReason::Completed;
+    let mut steps_done = 0;
     for step in 0..rates.steps {
         if interrupt.raised() || options.interrupt_after_steps.is_some_and(|n| step >= n) {
             exit = ExitReason::Interrupted;
@@ -183,6 +187,7 @@ pub fn execute(
             exit = ExitReason::Error(e.to_string());
             break;
         }
+        steps_done = step + 1;
         #[allow(clippy::cast_precision_loss)]
         progress.update(step as f64 * rates.dt, sim.mode());
     }
@@ -201,6 +206,9 @@ pub fn execute(
         if exit == ExitReason::Completed {
             exit = ExitReason::Error(e.to_string());
         }
+    }
+    if let Some(start) = options.timing_start {
+        crate::timing::report(start.elapsed(), steps_done, rates.dt);
     }
     let id = RunId { scenario: &scenario.edge.name, seed, ci: o.ci, duration: scenario.duration(o) };
     let summary = summary::build(&id, &record, &criteria, &exit);
