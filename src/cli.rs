@@ -25,6 +25,13 @@ pub enum Command {
     /// Exit codes: 0 pass, 1 pass criteria failed, 2 bad input, 3 runtime or I/O
     /// error, 130 interrupted.
     Run(RunArgs),
+    /// Run a Monte Carlo campaign over the scenario's [dispersions] and noise seeds;
+    /// writes runs.csv, stats.csv and campaign.json (or, with --replay K, run K's
+    /// resolved.toml, run.mcap and summary.json).
+    ///
+    /// Exit codes: 0 every run passed, 1 some run failed its criteria, 2 bad input,
+    /// 3 runtime or I/O error, 130 interrupted.
+    Mc(McArgs),
     /// Validate scenarios without running them (exit 2 on the first bad file).
     Check {
         /// Scenario files.
@@ -79,10 +86,45 @@ pub struct RunArgs {
     pub test_fail_summary_write: bool,
 }
 
+/// Arguments of `aocs mc`.
+#[derive(Debug, clap::Args)]
+pub struct McArgs {
+    /// Scenario file (TOML).
+    pub scenario: PathBuf,
+    /// Number of runs.
+    #[arg(long, default_value_t = 100)]
+    pub runs: usize,
+    /// Worker threads [default: one per core].
+    #[arg(short, long)]
+    pub jobs: Option<usize>,
+    /// Campaign seed; run K's seed derives from (seed, K) [default: the scenario's].
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Output directory [default: out/<name>-mc-<seed>/, run-<K>/ in it for --replay].
+    #[arg(short, long)]
+    pub out: Option<PathBuf>,
+    /// Redo run K alone, writing its resolved scenario, MCAP file and summary.
+    #[arg(long)]
+    pub replay: Option<usize>,
+    /// Run the scenario's shorter [ci] variant with its own pass criteria.
+    #[arg(long)]
+    pub ci: bool,
+    /// Simulated duration override [s].
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// Overwrite the campaign's files in an existing output directory.
+    #[arg(long)]
+    pub force: bool,
+    /// No progress line on stderr.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
 /// Runs the command line and returns the exit code.
 pub fn main(cli: Cli) -> Exit {
     match cli.command {
         Command::Run(args) => run_command(&args),
+        Command::Mc(args) => mc_command(&args),
         Command::Check { scenarios } => check(&scenarios),
         Command::List { dir } => list(&dir),
         Command::Schema => {
@@ -174,4 +216,43 @@ fn run_command(args: &RunArgs) -> Exit {
     };
     let interrupt = Interrupt::install();
     run::execute(&scenario, &options, &dir, &mut sim, &interrupt)
+}
+
+fn mc_command(args: &McArgs) -> Exit {
+    let scenario = match scenario::load(&args.scenario) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("{e}");
+            return Exit::BadInput;
+        }
+    };
+    if args.ci && scenario.edge.ci.is_none() {
+        eprintln!("{}: --ci needs a [ci] table in the scenario", scenario.file);
+        return Exit::BadInput;
+    }
+    if args.duration.is_some_and(|d| !(d.is_finite() && d > 0.0)) || args.runs == 0 || args.jobs == Some(0) {
+        eprintln!("aocs: --runs and --jobs must be >= 1 and --duration > 0 s");
+        return Exit::BadInput;
+    }
+    let options = crate::monte_carlo::McOptions {
+        runs: args.runs,
+        jobs: args.jobs,
+        seed: args.seed,
+        out_dir: args.out.clone(),
+        ci: args.ci,
+        duration: args.duration,
+        replay: args.replay,
+        force: args.force,
+        quiet: args.quiet,
+    };
+    let dir = options.dir(&scenario);
+    if let Err((code, message)) = run::prepare_dir(&dir, &args.scenario, args.force) {
+        eprintln!("aocs: {message}");
+        return code;
+    }
+    let interrupt = Interrupt::install();
+    match args.replay {
+        Some(k) => crate::monte_carlo::replay(&scenario, &options, k, &dir, &interrupt),
+        None => crate::monte_carlo::campaign(&scenario, &options, &dir, &interrupt),
+    }
 }

@@ -12,6 +12,7 @@ pub use aocs_plant as plant;
 pub mod cli;
 pub mod closed_loop;
 pub mod interrupt;
+pub mod monte_carlo;
 pub mod progress;
 pub mod record;
 pub mod run;

@@ -62,8 +62,11 @@ impl ClosedLoop {
     /// # Errors
     /// A configuration the plant or the flight software rejects.
     pub fn try_new(scenario: &Scenario, overrides: &Overrides) -> Result<Self, String> {
-        let config = plant_setup::plant_config(scenario, scenario.seed(overrides))?;
-        let residual = plant_setup::residual_rod(scenario).map(|r| r.max_dipole);
+        // The plant and the bus are the spacecraft as built (fixed dispersions applied);
+        // the flight software is configured from the nominal scenario.
+        let truth = crate::monte_carlo::truth(scenario);
+        let config = plant_setup::plant_config(&truth, scenario.seed(overrides))?;
+        let residual = plant_setup::residual_rod(&truth).map(|r| r.max_dipole);
         let bus = Bus::new(&config, scenario.edge.spacecraft.torquers.len(), residual);
         let wheel_inertia = config.body.wheels.iter().map(|w| w.spin_inertia).collect();
         let thrusters = config.thrusters.iter().map(|t| (t.force, t.isp)).collect();

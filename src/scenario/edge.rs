@@ -43,6 +43,9 @@ pub struct ScenarioFile {
     /// The shorter variant used by the test suite (`aocs run --ci`).
     #[serde(default)]
     pub ci: Option<Ci>,
+    /// How the spacecraft as built differs from the nominal one (`aocs mc`).
+    #[serde(default, skip_serializing_if = "super::edge_dispersions::Dispersions::is_empty")]
+    pub dispersions: super::edge_dispersions::Dispersions,
 }
 
 /// `[sim]`: simulation length and fixed rates.

@@ -591,7 +591,51 @@ pub const KEYS: &[KeyInfo] = &[
     key("ci.pass.max_final_rate_deg_s", "float", "deg/s", Absent, Positive, PASS_DOC),
     key("ci.pass.max_wheel_speed_rpm", "float", "rpm", Absent, Positive, PASS_DOC),
     key("ci.pass.max_thruster_on_time_s", "float", "s", Absent, NonNegative, PASS_DOC),
+    table("dispersions", Value("{}"), "truth differing from the nominal spacecraft, for `aocs mc` (see below)"),
+    key("dispersions.inertia_scale", SPREAD, "-", Absent, NonNegative, "relative error of Ixx, Iyy, Izz (3)"),
+    key("dispersions.com_offset_m", SPREAD, "m", Absent, NonNegative, "centre-of-mass offset, body axes (3)"),
+    key(
+        "dispersions.wheel_misalignment_deg",
+        SPREAD,
+        "deg",
+        Absent,
+        NonNegative,
+        "rotation vector of each wheel axis (3 per wheel)",
+    ),
+    key(
+        "dispersions.thruster_misalignment_deg",
+        SPREAD,
+        "deg",
+        Absent,
+        NonNegative,
+        "rotation vector of each thruster direction (3 per thruster)",
+    ),
+    key("dispersions.gyro_bias_deg_s", SPREAD, "deg/s", Absent, NonNegative, "added to the gyro bias (3)"),
+    key("dispersions.sensor_noise_scale", SPREAD, "-", Absent, NonNegative, "relative error of every sensor noise (1)"),
+    key("dispersions.initial_attitude_deg", SPREAD, "deg", Absent, NonNegative, "rotation of the initial attitude (3)"),
+    key("dispersions.initial_rate_deg_s", SPREAD, "deg/s", Absent, NonNegative, "added to the initial rate (3)"),
+    key(
+        "dispersions.residual_dipole_scale",
+        SPREAD,
+        "-",
+        Absent,
+        NonNegative,
+        "relative error of the residual dipole (1)",
+    ),
+    key(
+        "dispersions.solar_pressure_scale",
+        SPREAD,
+        "-",
+        Absent,
+        NonNegative,
+        "relative error of the solar-pressure area (1)",
+    ),
 ];
+
+/// The type of a `[dispersions]` entry: one spread, `normal` and `uniform` in the key's
+/// unit (one sigma, half-width), `fixed` one value or one per element. The range is
+/// that of the widths; element counts are in the meaning.
+const SPREAD: &str = "spread: { normal = float }, { uniform = float } or { fixed = float or [float] }";
 
 /// The metadata of the key whose pattern (`a.b[].c`) is `pattern`.
 pub fn lookup(pattern: &str) -> Option<&'static KeyInfo> {

@@ -7,6 +7,7 @@
 
 pub mod consistency;
 pub mod edge;
+pub mod edge_dispersions;
 pub mod edge_fsw;
 pub mod error;
 pub mod fsw_config;
@@ -52,6 +53,7 @@ pub fn parse(file: &str, text: &str) -> Result<Scenario, ScenarioError> {
     keys::check_ranges(file, &index, &doc)?;
     let at = |(path, message): consistency::Failure| ScenarioError::at(file, &index, &path, message);
     consistency::check(&edge).map_err(at)?;
+    edge_dispersions::check(&edge).map_err(at)?;
     fsw_config::fsw_config(&edge).map_err(at)?;
     Ok(Scenario { file: file.to_owned(), text: text.to_owned(), edge })
 }

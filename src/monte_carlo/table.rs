@@ -1,0 +1,165 @@
+//! The campaign's tables: one summary row per run (`runs.csv`, the flat summary keys as
+//! columns), percentile statistics of every numeric column (`stats.csv`), and the pass
+//! rates of the whole run and of each `[pass]` criterion.
+
+use std::collections::BTreeSet;
+use std::fmt::Write as _;
+
+use serde_json::{Map, Value};
+
+/// One run's summary.
+pub type Row = Map<String, Value>;
+
+/// The percentiles of `stats.csv` [%].
+pub const PERCENTILES: [f64; 7] = [1.0, 5.0, 25.0, 50.0, 75.0, 95.0, 99.0];
+
+/// The columns of `rows`: `run`, then every key whose value is not an array or an
+/// object in some row, sorted (runs through other modes have other `mode.*` keys).
+pub fn columns(rows: &[Row]) -> Vec<String> {
+    let keys: BTreeSet<&String> =
+        rows.iter().flat_map(|r| r.iter().filter(|(_, v)| !v.is_array() && !v.is_object()).map(|(k, _)| k)).collect();
+    std::iter::once("run".to_owned()).chain(keys.into_iter().cloned()).collect()
+}
+
+/// A CSV cell: numbers in JSON's shortest exact form, strings quoted when needed,
+/// absent or null values empty.
+pub fn cell(v: Option<&Value>) -> String {
+    match v {
+        None | Some(Value::Null) => String::new(),
+        Some(Value::String(s)) if s.contains([',', '"', '\n']) => format!("\"{}\"", s.replace('"', "\"\"")),
+        Some(Value::String(s)) => s.clone(),
+        Some(other) => other.to_string(),
+    }
+}
+
+/// The CSV line of run `index`.
+pub fn line(columns: &[String], index: usize, row: &Row) -> String {
+    columns.iter().map(|c| if c == "run" { index.to_string() } else { cell(row.get(c)) }).collect::<Vec<_>>().join(",")
+}
+
+/// `runs.csv`: a header and one line per run, in run order.
+pub fn runs_csv(rows: &[(usize, Row)]) -> String {
+    let plain: Vec<Row> = rows.iter().map(|(_, r)| r.clone()).collect();
+    let cols = columns(&plain);
+    let mut out = cols.join(",");
+    out.push('\n');
+    for (index, row) in rows {
+        out.push_str(&line(&cols, *index, row));
+        out.push('\n');
+    }
+    out
+}
+
+/// The `p`-th percentile [%] of sorted `x`, interpolated linearly between closest ranks
+/// (Hyndman and Fan's definition 7, numpy's default).
+pub fn percentile(sorted: &[f64], p: f64) -> f64 {
+    let Some(last) = sorted.len().checked_sub(1) else { return f64::NAN };
+    #[allow(clippy::cast_precision_loss)]
+    let h = p / 100.0 * last as f64;
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let lo = (h.floor() as usize).min(last);
+    let (a, b) = (sorted.get(lo).copied().unwrap_or(f64::NAN), sorted.get(lo + 1).copied());
+    b.map_or(a, |b| a + (h - lo as f64) * (b - a))
+}
+
+/// Statistics of one numeric column.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stats {
+    /// Runs with a number in the column.
+    pub count: usize,
+    /// Mean.
+    pub mean: f64,
+    /// Sample standard deviation (n - 1).
+    pub std: f64,
+    /// Smallest value.
+    pub min: f64,
+    /// [`PERCENTILES`], in order.
+    pub percentiles: [f64; 7],
+    /// Largest value.
+    pub max: f64,
+}
+
+/// The statistics of `values` (any order), or `None` when empty.
+pub fn stats(values: &[f64]) -> Option<Stats> {
+    let mut x = values.to_vec();
+    x.sort_by(f64::total_cmp);
+    let (min, max) = (*x.first()?, *x.last()?);
+    #[allow(clippy::cast_precision_loss)]
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let var = if x.len() > 1 { x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0) } else { 0.0 };
+    Some(Stats { count: x.len(), mean, std: var.sqrt(), min, percentiles: PERCENTILES.map(|p| percentile(&x, p)), max })
+}
+
+/// `stats.csv`: one line per numeric column of `rows`.
+pub fn stats_csv(rows: &[(usize, Row)]) -> String {
+    let plain: Vec<Row> = rows.iter().map(|(_, r)| r.clone()).collect();
+    let mut out = String::from("metric,count,mean,std,min");
+    for p in PERCENTILES {
+        let _ = write!(out, ",p{p}");
+    }
+    out.push_str(",max\n");
+    for col in columns(&plain).iter().filter(|c| *c != "run") {
+        let values: Vec<f64> = plain.iter().filter_map(|r| r.get(col).and_then(Value::as_f64)).collect();
+        let numeric = plain.iter().any(|r| r.get(col).is_some_and(Value::is_number));
+        let Some(s) = stats(&values).filter(|_| numeric) else { continue };
+        let _ = write!(out, "{col},{},{},{},{}", s.count, num(s.mean), num(s.std), num(s.min));
+        for p in s.percentiles {
+            let _ = write!(out, ",{}", num(p));
+        }
+        let _ = writeln!(out, ",{}", num(s.max));
+    }
+    out
+}
+
+fn num(v: f64) -> String {
+    cell(serde_json::Number::from_f64(v).map(Value::Number).as_ref())
+}
+
+/// The fraction of `rows` whose `passed` is true, and per criterion (`pass.X.verdict`)
+/// the fraction of runs where it held, among runs that evaluated it.
+pub fn pass_rates(rows: &[Row]) -> (f64, Vec<(String, f64)>) {
+    #[allow(clippy::cast_precision_loss)]
+    let rate = |hits: usize, n: usize| if n == 0 { f64::NAN } else { hits as f64 / n as f64 };
+    let passed = rows.iter().filter(|r| r.get("passed") == Some(&Value::Bool(true))).count();
+    let criteria: BTreeSet<&String> = rows.iter().flat_map(|r| r.keys().filter(|k| k.ends_with(".verdict"))).collect();
+    let per = criteria
+        .into_iter()
+        .map(|k| {
+            let verdicts: Vec<&Value> = rows.iter().filter_map(|r| r.get(k)).collect();
+            let hits = verdicts.iter().filter(|v| v.as_str() == Some("pass")).count();
+            (k.trim_start_matches("pass.").trim_end_matches(".verdict").to_owned(), rate(hits, verdicts.len()))
+        })
+        .collect();
+    (rate(passed, rows.len()), per)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn percentiles_interpolate_between_ranks() {
+        let x = [1.0, 2.0, 3.0, 4.0, 5.0];
+        assert_eq!(percentile(&x, 50.0), 3.0);
+        assert_eq!(percentile(&x, 0.0), 1.0);
+        assert_eq!(percentile(&x, 100.0), 5.0);
+        assert!((percentile(&x, 95.0) - 4.8).abs() < 1e-12);
+        assert_eq!(percentile(&[7.0], 25.0), 7.0);
+        assert!(percentile(&[], 50.0).is_nan());
+        let s = stats(&[2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0]).unwrap();
+        assert_eq!((s.mean, s.min, s.max, s.count), (5.0, 2.0, 9.0, 8));
+        assert!((s.std - (32.0f64 / 7.0).sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rows_become_csv_with_every_scalar_key() {
+        let a: Row = serde_json::from_value(json!({"passed": true, "x_deg": 0.5, "mode": "a,b", "t": [1]})).unwrap();
+        let b: Row = serde_json::from_value(json!({"passed": false, "x_deg": null, "y": 2})).unwrap();
+        let csv = runs_csv(&[(0, a.clone()), (1, b.clone())]);
+        assert_eq!(csv, "run,mode,passed,x_deg,y\n0,\"a,b\",true,0.5,\n1,,false,,2\n");
+        let (rate, _) = pass_rates(&[a, b]);
+        assert_eq!(rate, 0.5);
+    }
+}
