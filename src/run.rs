@@ -9,15 +9,16 @@
 
 use std::fmt;
 use std::fs::File;
-use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use crate::interrupt::Interrupt;
+use crate::plots::{self, PlotOptions};
 use crate::progress::Progress;
 use crate::record::Record;
 use crate::scenario::Scenario;
 use crate::scenario::si::{Overrides, Rates};
 use crate::summary::{self, ExitReason, RunId};
+use crate::telemetry::sink::LogFile;
 use crate::telemetry::{McapLog, RunInfo, TelemetryError};
 
 /// The process exit codes of `aocs`.
@@ -36,7 +37,7 @@ pub enum Exit {
 }
 
 /// The telemetry log of a run on disk.
-pub type FileLog = McapLog<BufWriter<File>>;
+pub type FileLog = McapLog<LogFile>;
 
 /// A failure during the run.
 #[derive(Debug)]
@@ -104,6 +105,12 @@ pub struct RunOptions {
     /// `--timing`: when the timed span began (after scenario validation); the loop's
     /// wall time is printed on stderr once the last MCAP message is written.
     pub timing_start: Option<std::time::Instant>,
+    /// `--plots`: write SVG plots from the finished MCAP file.
+    pub plots: bool,
+    /// Test hook: fail the plot write with an I/O error.
+    pub fail_plot_write: bool,
+    /// Test hook: fail every MCAP write past this many bytes.
+    pub fail_mcap_after_bytes: Option<u64>,
 }
 
 /// The files of a run.
@@ -142,7 +149,23 @@ pub fn prepare_dir(dir: &Path, scenario_file: &Path, force: bool) -> Result<(), 
     Ok(())
 }
 
-/// Runs `sim` for the scenario and writes `run.mcap` and `summary.json` into `dir`.
+/// Writes the plots of the finished log `mcap_path` into `dir`; false after reporting a
+/// failure on stderr, naming the file.
+fn write_plots(id: &RunId<'_>, options: &RunOptions, mcap_path: &Path, dir: &Path) -> bool {
+    let ci = if id.ci { " (ci)" } else { "" };
+    let plot_options =
+        PlotOptions { title: format!("{}{ci}, seed {}", id.scenario, id.seed), fail_write: options.fail_plot_write };
+    match plots::write_all(mcap_path, dir, &plot_options) {
+        Ok(_) => true,
+        Err(e) => {
+            eprintln!("aocs: {e}");
+            false
+        }
+    }
+}
+
+/// Runs `sim` for the scenario and writes `run.mcap`, `summary.json` and, with
+/// `options.plots`, the plots ([`plots::files`]) into `dir`.
 /// Returns the exit code and prints errors on stderr.
 pub fn execute(
     scenario: &Scenario,
@@ -164,7 +187,7 @@ pub fn execute(
     let mcap_path = dir.join(MCAP_FILE);
     let mut log = match File::create(&mcap_path)
         .map_err(|e| e.to_string())
-        .and_then(|f| McapLog::create(BufWriter::new(f), &info).map_err(|e| e.to_string()))
+        .and_then(|f| McapLog::create(LogFile::new(f, options.fail_mcap_after_bytes), &info).map_err(|e| e.to_string()))
     {
         Ok(log) => log,
         Err(e) => {
@@ -221,6 +244,9 @@ pub fn execute(
     if let Err(e) = written {
         eprintln!("aocs: {}: {e}", summary_path.display());
         return Exit::Runtime;
+    }
+    if options.plots && !write_plots(&id, options, &mcap_path, dir) {
+        code = Exit::Runtime;
     }
     if code == Exit::Pass && !summary::passed(&summary) {
         eprintln!("aocs: {}: pass criteria failed", scenario.file);

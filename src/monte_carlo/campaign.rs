@@ -8,7 +8,6 @@
 //! the runner into `run.mcap` and `summary.json`, which therefore equal row K.
 
 use std::fs::File;
-use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
@@ -24,6 +23,7 @@ use crate::run::{self, Exit, FileLog, Outputs, RunOptions, Simulation};
 use crate::scenario::Scenario;
 use crate::scenario::si::Overrides;
 use crate::summary::{self, ExitReason, RunId};
+use crate::telemetry::sink::LogFile;
 use crate::telemetry::{McapLog, RunInfo};
 
 /// The platform's null device: the campaign's runs write no file.
@@ -108,7 +108,7 @@ pub fn simulate(s: &Scenario, o: &Overrides) -> Row {
 
 fn null_log(info: &RunInfo<'_>) -> Result<FileLog, String> {
     let file = File::create(NULL_DEVICE).map_err(|e| format!("{NULL_DEVICE}: {e}"))?;
-    McapLog::create(BufWriter::new(file), info).map_err(|e| e.to_string())
+    McapLog::create(LogFile::new(file, None), info).map_err(|e| e.to_string())
 }
 
 /// Runs the campaign and writes `runs.csv`, `stats.csv` and `campaign.json` into `dir`.
