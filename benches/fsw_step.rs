@@ -21,6 +21,8 @@ fn bench_mode(c: &mut Criterion, name: &str, captured: &support::Captured) {
 
 fn fsw_step(c: &mut Criterion) {
     bench_mode(c, "fine_pointing", &support::fine_pointing());
+    bench_mode(c, "normal", &support::geo::normal());
+    bench_mode(c, "apogee_boost", &support::geo::apogee_boost());
 }
 
 criterion_group!(benches, fsw_step);

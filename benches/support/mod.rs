@@ -3,6 +3,8 @@
 //! `Fsw::step` starts from a state and a sensor frame the mission really produces.
 #![allow(dead_code, clippy::unwrap_used, clippy::expect_used, clippy::panic)] // bench set-up may panic
 
+pub mod geo;
+
 use std::path::{Path, PathBuf};
 
 use aocs::closed_loop::bus::Bus;
