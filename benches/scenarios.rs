@@ -42,8 +42,29 @@ fn bench_scenario(c: &mut Criterion, file: &str, overrides: Overrides) {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// One hour of GEO normal mode at 0.1 s on the GEO tests' loop (plant, bus, FSW; no
+/// runner, no log: the runner has no GEO scenario yet). Issue 10 target: a full day
+/// with 1 Hz MCAP under 1 s, so this hour should take under 42 ms.
+fn geo_normal_hour(c: &mut Criterion) {
+    let mut group = c.benchmark_group("scenario/geo_normal_3600s");
+    group.sample_size(10);
+    group.bench_function("loop_no_log", |b| {
+        b.iter_batched_ref(
+            support::geo::normal_loop,
+            |sim| {
+                while sim.t < 3600.0 {
+                    sim.step(&[]);
+                }
+            },
+            criterion::BatchSize::LargeInput,
+        );
+    });
+    group.finish();
+}
+
 fn scenarios(c: &mut Criterion) {
     bench_scenario(c, "leo_rw_slew.toml", Overrides { ci: true, ..Overrides::default() });
+    geo_normal_hour(c);
 }
 
 criterion_group!(benches, scenarios);

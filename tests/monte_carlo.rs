@@ -13,17 +13,21 @@ use serde_json::Value;
 
 const RUNS: usize = 20;
 
-/// The LEO scenario with a 60 s `[ci]` variant (detumble only, so the criteria are the
-/// wheel-speed limit and staying in rate damping) and dispersions of every kind.
-fn scenario(dir: &Path) -> PathBuf {
+/// `configs/leo_rw_slew.toml` up to its `[ci]` table (so without its `[dispersions]`).
+fn leo_head() -> String {
     let base = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/leo_rw_slew.toml")).unwrap();
-    let cut = base.find("[ci]").unwrap();
+    base[..base.find("[ci]").unwrap()].to_owned()
+}
+
+/// The LEO scenario with a 60 s `[ci]` variant (detumble only, so the criteria are the
+/// wheel-speed limit and staying in rate damping) and dispersions.
+fn scenario(dir: &Path) -> PathBuf {
     let text = format!(
         "{}[ci]\nduration_s = 60.0\n\n[ci.pass]\nfinal_mode = \"rate_damping\"\nmax_wheel_speed_rpm = 1000.0\n\n\
          [dispersions]\ninertia_scale = {{ normal = 0.03 }}\nwheel_misalignment_deg = {{ normal = 0.1 }}\n\
          gyro_bias_deg_s = {{ uniform = 0.001 }}\nsensor_noise_scale = {{ uniform = 0.2 }}\n\
          initial_attitude_deg = {{ normal = 30.0 }}\ninitial_rate_deg_s = {{ normal = 1.0 }}\n",
-        &base[..cut]
+        leo_head()
     );
     let path = dir.join("leo_mc.toml");
     std::fs::write(&path, text).unwrap();
@@ -181,7 +185,7 @@ fn replay_reproduces_rows_and_statistics_agree_with_them() {
 
 #[test]
 fn a_fixed_list_of_the_wrong_length_is_named() {
-    let base = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/leo_rw_slew.toml")).unwrap();
+    let base = leo_head();
     let text = format!("{base}\n[dispersions]\nwheel_misalignment_deg = {{ fixed = [0.1, 0.2] }}\n");
     let e = aocs::scenario::parse("x.toml", &text).unwrap_err().to_string();
     assert!(e.contains("dispersions.wheel_misalignment_deg.fixed must have 12 values (one per element), got 2"), "{e}");

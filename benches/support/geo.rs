@@ -8,8 +8,9 @@ use aocs::fsw::fsw::{FswConfig, ParameterTable, Telecommand};
 use aocs::fsw::modes::ModeId;
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 
+/// The GEO tests' closed loop.
 #[path = "../../tests/geo_support/mod.rs"]
-mod geo_support;
+pub mod geo_support;
 
 use super::Captured;
 use geo_support::{APOGEE, Carried, GeoSim, PERIGEE, gto_arg_perigee, orbit, time_to_apogee};
@@ -30,8 +31,8 @@ fn capture(sim: &mut GeoSim) -> Captured {
     Captured { fsw, frame, output }
 }
 
-/// Ten minutes of normal mode in GEO, started on station with the wheel at its bias.
-pub fn normal() -> Captured {
+/// The GEO loop on station in normal mode (from on-board time 0), the wheel at its bias.
+pub fn normal_loop() -> GeoSim {
     let mut config = FswConfig::example_geo();
     config.sequence.initial = ModeId::Normal;
     let wheel = config.momentum_wheel.unwrap();
@@ -43,7 +44,12 @@ pub fn normal() -> Captured {
         wheel_speed: wheel.nominal_momentum / wheel.inertia,
         mass: 1500.0,
     };
-    let mut sim = GeoSim::new(config, geo, carried);
+    GeoSim::new(config, geo, carried)
+}
+
+/// Ten minutes of normal mode in GEO, started on station with the wheel at its bias.
+pub fn normal() -> Captured {
+    let mut sim = normal_loop();
     while sim.t < 600.0 {
         sim.step(&[]);
     }

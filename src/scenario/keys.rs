@@ -591,7 +591,11 @@ pub const KEYS: &[KeyInfo] = &[
     key("ci.pass.max_final_rate_deg_s", "float", "deg/s", Absent, Positive, PASS_DOC),
     key("ci.pass.max_wheel_speed_rpm", "float", "rpm", Absent, Positive, PASS_DOC),
     key("ci.pass.max_thruster_on_time_s", "float", "s", Absent, NonNegative, PASS_DOC),
-    table("dispersions", Value("{}"), "truth differing from the nominal spacecraft, for `aocs mc` (see below)"),
+    table(
+        "dispersions",
+        Value("{}"),
+        "how the truth differs from the nominal spacecraft: `aocs mc` draws each spread per run, `aocs run` applies `fixed` ones only",
+    ),
     key("dispersions.inertia_scale", SPREAD, "-", Absent, NonNegative, "relative error of Ixx, Iyy, Izz (3)"),
     key("dispersions.com_offset_m", SPREAD, "m", Absent, NonNegative, "centre-of-mass offset, body axes (3)"),
     key(
