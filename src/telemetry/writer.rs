@@ -96,6 +96,10 @@ impl<W: Write + Seek> McapLog<W> {
     pub fn create(w: W, info: &RunInfo<'_>) -> Result<Self, TelemetryError> {
         let options = WriteOptions::new()
             .compression(Some(Compression::Zstd))
+            // zstd level 1 rather than the default 3: 30 % less run time at 10 Hz
+            // logging (configs/leo_rw_slew.toml --ci: 0.40 -> 0.28 s) and, on this
+            // telemetry, a file 10 % smaller (benches/README.md).
+            .compression_level(1)
             .chunk_size(Some(CHUNK_SIZE))
             .profile("")
             .library(format!("aocs {BUILD_VERSION}"))
