@@ -15,10 +15,14 @@ pub mod laws;
 pub mod mcap_read;
 pub mod plant;
 pub mod plant_config;
+pub mod pwpf;
 pub mod run;
 pub mod scenario;
 pub mod sensor_frame;
+pub mod slew;
 pub mod strict;
+pub mod whecon;
+pub mod wheels;
 
 use pyo3::prelude::*;
 
@@ -35,6 +39,11 @@ fn _aocs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<laws::EulerAxisPd>()?;
     m.add_class::<laws::EulerAnglePd>()?;
     m.add_class::<laws::Pid>()?;
+    m.add_class::<slew::TimeOptimalAxis>()?;
+    m.add_class::<slew::TimeOptimalSlew>()?;
+    m.add_class::<whecon::Whecon>()?;
+    m.add_class::<pwpf::Pwpf>()?;
+    m.add_class::<wheels::WheelDistribution>()?;
     m.add_class::<fsw::Fsw>()?;
     m.add_class::<fsw::StepOutput>()?;
     m.add_class::<plant::Plant>()?;

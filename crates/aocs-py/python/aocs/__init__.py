@@ -3,8 +3,10 @@
 The engine is Rust (the ``aocs-fsw`` and ``aocs-plant`` crates); this package is its
 Python face, built with pyo3 and maturin: scenario runs (:func:`run`,
 :func:`read_mcap`, :func:`load_scenario`), the flight software (:class:`Fsw`) and the
-plant (:class:`Plant`) stepped from Python, the attitude laws (:class:`QuaternionPd`, ...)
-and the gain design helpers (:func:`pd_gains`, :func:`loop_shape`).
+plant (:class:`Plant`) stepped from Python, the attitude laws (:class:`QuaternionPd`, ...),
+the time-optimal slew (:class:`TimeOptimalSlew`), the momentum-bias law (:class:`Whecon`),
+the actuator commanding (:class:`Pwpf`, :class:`WheelDistribution`) and the gain design
+helpers (:func:`pd_gains`, :func:`loop_shape`).
 
 Conventions: quaternions are scalar last ``[q1, q2, q3, q4]`` and map reference
 (inertial) components into body components (Sidi Eq. A.4.15); arrays are SI unless
@@ -21,11 +23,16 @@ from aocs._aocs import (
     Fsw,
     Pid,
     Plant,
+    Pwpf,
     QuaternionPd,
     Run,
     Scenario,
     ScenarioError,
     StepOutput,
+    TimeOptimalAxis,
+    TimeOptimalSlew,
+    WheelDistribution,
+    Whecon,
     __version__,
     load_scenario,
     loop_shape,
@@ -42,11 +49,16 @@ __all__ = [
     "Fsw",
     "Pid",
     "Plant",
+    "Pwpf",
     "QuaternionPd",
     "Run",
     "Scenario",
     "ScenarioError",
     "StepOutput",
+    "TimeOptimalAxis",
+    "TimeOptimalSlew",
+    "WheelDistribution",
+    "Whecon",
     "__version__",
     "load_scenario",
     "loop_shape",

@@ -141,6 +141,180 @@ class Pid:
     def step(self, setpoint: float, measurement: float, dt: float) -> PidOutput: ...
     def reset(self) -> None: ...
 
+SlewRegion = Literal["linear", "bang_bang", "delay_compensated", "held_non_finite"]
+
+class AxisSlewOutput(TypedDict):
+    torque: float
+    unclamped: float
+    switching_error: float
+    region: SlewRegion
+
+class TimeOptimalAxis:
+    """Quasi-time-optimal single-axis controller, Sidi §7.6 (Figs. 7.6.2 and 7.6.8)."""
+
+    def __init__(
+        self,
+        *,
+        inertia: float,
+        torque_max: float,
+        wn: float,
+        zeta: float,
+        margin: float = 0.0,
+        delay: float = 0.0,
+    ) -> None:
+        """Raises ConfigError naming ``inertia``, ``torque_max``, ``wn``, ``zeta``, ``margin`` or ``delay``."""
+    def step(self, error: float, error_rate: float) -> AxisSlewOutput:
+        """One step from ``e = phi_com - phi`` [rad] and its rate [rad/s]."""
+    @property
+    def k(self) -> float:
+        """Linear-range proportional gain K [N m/rad]."""
+    @property
+    def kd(self) -> float:
+        """Linear-range derivative gain K_d [N m s/rad]."""
+
+class SlewOutput(TypedDict):
+    torque: Array
+    unclamped: Array
+    switching_error: Array
+    region: list[SlewRegion]
+
+class TimeOptimalSlew:
+    """Three independent quasi-time-optimal body axes for a three-axis slew, Sidi §7.6."""
+
+    def __init__(
+        self,
+        *,
+        inertia: ScalarOrVector,
+        torque_max: ScalarOrVector,
+        wn: float,
+        zeta: float,
+        margin: float = 0.0,
+        delay: float = 0.0,
+    ) -> None: ...
+    def step(self, error: Vector, error_rate: Vector) -> SlewOutput:
+        """One step from the per-axis errors [rad] and error rates ``w_com - w`` [rad/s]."""
+    @staticmethod
+    def rotation_error(attitude: QuaternionLike, target: QuaternionLike) -> Array:
+        """Rotation vector [rad] of the error quaternion, the short way round, body axes."""
+
+class RollYawCommand(TypedDict):
+    torque_x: float
+    torque_z: float
+    status: Literal["valid", "rejected"]
+
+class Whecon:
+    """WHECON roll/yaw control without a yaw measurement, Sidi §8.3.2."""
+
+    def __init__(self, *, kx: float, kxd: float, a_psi: float, filter_corner: float = 0.2) -> None:
+        """Raises ConfigError naming ``kx``, ``kxd``, ``a_psi`` or ``filter_corner``."""
+    @staticmethod
+    def design(
+        *,
+        roll_inertia: float,
+        yaw_inertia: float,
+        momentum_bias: float,
+        orbit_rate: float,
+        torque_x: float,
+        roll_error: float,
+        damping: float,
+        filter_corner: float = 0.2,
+    ) -> "Whecon":
+        """The closed-form §8.3.2 design for xi_1 = xi_2 = ``damping``."""
+    def step(self, roll: float, dt: float) -> RollYawCommand:
+        """One step from the earth-sensor roll [rad] over ``dt`` [s]."""
+    @property
+    def kx(self) -> float:
+        """Roll gain k_x [N m/rad]."""
+    @property
+    def kxd(self) -> float:
+        """Roll-rate gain k_xd [N m s/rad]."""
+    @property
+    def a_psi(self) -> float:
+        """Yaw coupling a_psi [-]."""
+    @property
+    def filter_corner(self) -> float:
+        """Earth-sensor filter corner [rad/s]."""
+    @property
+    def natural_frequencies(self) -> Optional[Tuple[float, float]]:
+        """Closed-loop natural frequencies (low, high) [rad/s] of a designed law."""
+
+class PwpfOutput(TypedDict):
+    on_time: float
+    state: int
+    switches: int
+    invalid: bool
+
+class Pwpf:
+    """Pulse-width pulse-frequency modulator with exact switching, Sidi §9.3.2."""
+
+    def __init__(self, *, gain: float, time_constant: float, u_on: float, u_off: float, u_max: float) -> None:
+        """Raises ConfigError naming ``gain``, ``time_constant``, ``u_on``, ``u_off`` or ``u_max``."""
+    def step(self, input: float, dt: float) -> PwpfOutput:
+        """Advances by ``dt`` [s] with ``input`` held; ``on_time`` [s] is signed."""
+    def time_to_switch(self, input: float) -> Optional[float]:
+        """Time [s] to the next switch for a constant input, or None."""
+    @property
+    def dead_zone(self) -> float:
+        """``u_on / K``, Eq. 9.3.1."""
+    @property
+    def saturation_input(self) -> float:
+        """``u_max + u_off / K``."""
+    @property
+    def filter_output(self) -> float:
+        """Filter output V."""
+    @property
+    def trigger(self) -> int:
+        """Trigger state -1, 0 or 1."""
+
+WheelSaturation = Literal["scale_vector", "clip_each"]
+
+class WheelCommand(TypedDict):
+    momentum_rate: Array
+    saturated: bool
+    input_invalid: bool
+
+class WheelDistribution:
+    """Minimum-norm wheel torque distribution, Sidi §7.3.4 (Eq. 7.3.26)."""
+
+    def __init__(
+        self, *, axes: Sequence[Vector], max_torque: Union[float, Sequence[float]], saturation: WheelSaturation = "scale_vector"
+    ) -> None:
+        """Raises ConfigError naming ``axes``, ``max_torque`` or ``saturation``."""
+    @staticmethod
+    def pyramid(*, beta: float, max_torque: float, saturation: WheelSaturation = "scale_vector") -> "WheelDistribution":
+        """The four skewed wheels of Fig. 7.3.5, tilted by ``beta`` [rad]."""
+    def step(self, torque_body: Vector, null_space_rate: Optional[Sequence[float]] = None) -> WheelCommand:
+        """Distributes a body torque [N m]; ``momentum_rate`` is the wheel command."""
+    def set_failed(self, index: int, failed: bool = True) -> None:
+        """Marks a wheel failed (or repaired) and redistributes."""
+    def body_torque(self, momentum_rate: Sequence[float]) -> Array:
+        """``-W momentum_rate`` [N m]."""
+    def body_momentum(self, wheel_momentum: Sequence[float]) -> Array:
+        """``W h`` [N m s]."""
+    def null_space_component(self, wheel_momentum: Sequence[float]) -> Array:
+        """``P h`` [N m s]."""
+    @property
+    def distribution(self) -> Array:
+        """``W+`` (N x 3)."""
+    @property
+    def null_projector(self) -> Array:
+        """``1 - W+ W`` (N x N)."""
+    @property
+    def axes(self) -> Array:
+        """Unit spin axes (N x 3)."""
+    @property
+    def max_torque(self) -> Array:
+        """Torque limit per wheel [N m]."""
+    @property
+    def failed(self) -> list[bool]:
+        """Failure flag per wheel."""
+    @property
+    def saturation(self) -> WheelSaturation:
+        """Saturation handling."""
+    @property
+    def count(self) -> int:
+        """Number of wheels."""
+
 class SensorFrame(TypedDict, total=False):
     """What :meth:`Fsw.step` reads (any object with these attributes works too)."""
 
