@@ -1,5 +1,6 @@
 //! `aocs.Plant`: the simulation plant (`aocs_plant::Plant`) stepped from Python.
 
+use aocs::closed_loop::plant_setup::{plant_config, residual_rod};
 use aocs_plant::dynamics::to_scalar_last;
 use aocs_plant::sensors::Reading;
 use aocs_plant::{ActuatorInputs, Plant as RustPlant};
@@ -11,6 +12,8 @@ use pyo3::types::PyDict;
 use crate::convert::{floats, np1, np2};
 use crate::errors::from_plant;
 use crate::plant_config::PlantSpec;
+use crate::run::scenario_of;
+use crate::scenario::scenario_error;
 use crate::strict::decode;
 
 /// The simulation plant (truth model): rigid body with wheels on a Keplerian orbit,
@@ -25,10 +28,16 @@ use crate::strict::decode;
 /// (``gyro``: ``{bias_deg_s}``, ``star_tracker``: ``{noise_arcsec}``, ``tachometers``:
 /// bool) and ``seed``. Unknown keys and invalid values raise ``aocs.ConfigError``, values
 /// of the wrong type ``TypeError``. Truth arrays are SI.
+///
+/// :meth:`from_scenario` builds instead the plant of a whole scenario, exactly as the
+/// runner does (every environment torque, thruster, torquer and sensor of the file).
 #[pyclass(module = "aocs", name = "Plant")]
 pub struct Plant {
     plant: RustPlant,
     wheels: usize,
+    /// The inputs of a step without commands: zero for every actuator, except a
+    /// scenario's residual-dipole rod, held at its dipole as the runner holds it.
+    idle: ActuatorInputs,
 }
 
 /// Recorded truth of a propagation, one row per sample.
@@ -74,7 +83,7 @@ fn reading_dict<'py, T>(
 
 impl Plant {
     fn inputs(&self, wheel_torque: Option<&Bound<'_, PyAny>>) -> PyResult<ActuatorInputs> {
-        let mut inputs = ActuatorInputs::zeros(self.wheels, 0, 0);
+        let mut inputs = self.idle.clone();
         if let Some(t) = wheel_torque {
             let t = floats(t, "wheel_torque")?;
             if t.len() != self.wheels {
@@ -106,7 +115,29 @@ impl Plant {
         let spec: PlantSpec = decode(config, "config")?;
         let config = spec.to_config().map_err(|e| from_plant(py, e))?;
         let plant = RustPlant::try_new(config).map_err(|e| from_plant(py, e))?;
-        Ok(Self { plant, wheels: spec.wheels.len() })
+        let wheels = spec.wheels.len();
+        Ok(Self { plant, wheels, idle: ActuatorInputs::zeros(wheels, 0, 0) })
+    }
+
+    /// The plant of ``scenario`` (an :class:`aocs.Scenario`, a path or TOML text) as the
+    /// runner builds it (``aocs::closed_loop::plant_setup::plant_config``): the
+    /// ``[spacecraft]`` and ``[orbit]`` tables with every environment model, thruster,
+    /// torquer and sensor, the sensors sampled at the flight-software rate, and the noise
+    /// seeded with ``seed`` (default ``sim.seed``). :meth:`step` drives the wheels only;
+    /// thrusters and torquers stay off, a residual dipole stays on. Raises
+    /// ``aocs.ScenarioError`` for a scenario the runner rejects.
+    #[staticmethod]
+    #[pyo3(signature = (scenario, seed = None))]
+    fn from_scenario(py: Python<'_>, scenario: &Bound<'_, PyAny>, seed: Option<u64>) -> PyResult<Self> {
+        let handle = scenario_of(py, scenario)?;
+        let s = &handle.get().inner;
+        let rejected = |e: String| scenario_error(py, &aocs::scenario::ScenarioError::file(&s.file, e));
+        let config = plant_config(s, seed.unwrap_or(s.edge.sim.seed)).map_err(rejected)?;
+        let sc = &s.edge.spacecraft;
+        let mut idle = ActuatorInputs::zeros(sc.wheels.len(), sc.thrusters.len(), sc.torquers.len());
+        idle.torquer_dipoles.extend(residual_rod(s).map(|r| r.max_dipole));
+        let plant = RustPlant::try_new(config).map_err(|e| rejected(format!("the plant rejects the scenario: {e}")))?;
+        Ok(Self { plant, wheels: sc.wheels.len(), idle })
     }
 
     /// Advances the plant by ``dt`` [s] with the wheel motor torques ``wheel_torque``

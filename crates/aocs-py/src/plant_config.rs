@@ -2,8 +2,16 @@
 //! suffixes (the runner's `[spacecraft]` and `[orbit]` tables), converted into the
 //! plant's SI `PlantConfig`. It covers the rigid body, its wheels, a Keplerian orbit,
 //! the gravity-gradient torque and J2, a rate gyro, a star tracker and wheel
-//! tachometers; unknown keys are rejected.
+//! tachometers; unknown keys are rejected. Units are converted by the runner's
+//! `aocs::scenario::si`, the one place the scenario's degrees, rpm and arcseconds become SI.
+//!
+//! This is the hand-written plant of `aocs.Plant(dict)`. It is not the runner's
+//! scenario-to-plant conversion (`aocs::closed_loop::plant_setup::plant_config`, behind
+//! `aocs.Plant.from_scenario`): the dict allows what a scenario does not (wheels without
+//! a torque limit, no speed limit, the plant's default sensor models, tachometers
+//! optional, gravity gradient off unless asked for).
 
+use aocs::scenario::si::{arcsec, deg, rpm};
 use aocs_plant::PlantConfig;
 use aocs_plant::dynamics::{RigidBodyConfig, WheelConfig, from_scalar_last};
 use aocs_plant::orbit::{CentralBody, CowellConfig, Elements, Perturbations};
@@ -136,8 +144,7 @@ fn identity() -> [f64; 4] {
     [0.0, 0.0, 0.0, 1.0]
 }
 
-const RPM: f64 = core::f64::consts::TAU / 60.0;
-const ARCSEC: f64 = core::f64::consts::PI / (180.0 * 3600.0);
+/// Seconds per day, for the epoch [s/day].
 const DAY: f64 = 86_400.0;
 
 impl PlantSpec {
@@ -148,7 +155,7 @@ impl PlantSpec {
             .map(|w| WheelConfig {
                 axis_body: Vector3::from(w.axis),
                 spin_inertia: w.inertia_kg_m2,
-                initial_speed: w.initial_speed_rpm * RPM,
+                initial_speed: rpm(w.initial_speed_rpm),
                 max_motor_torque: w.max_torque_nm,
             })
             .collect();
@@ -156,7 +163,7 @@ impl PlantSpec {
             inertia: Matrix3::from_fn(|i, j| self.inertia_kg_m2[i][j]),
             wheels,
             initial_attitude: from_scalar_last(self.initial_attitude_q),
-            initial_rate: Vector3::from(self.initial_rate_deg_s).map(f64::to_radians),
+            initial_rate: Vector3::from(self.initial_rate_deg_s.map(deg)),
             ..RigidBodyConfig::default()
         }
     }
@@ -167,10 +174,10 @@ impl PlantSpec {
         let elements = Elements::try_from_true_anomaly(
             o.semi_major_axis_m,
             o.eccentricity,
-            o.inclination_deg.to_radians(),
-            o.raan_deg.to_radians(),
-            o.arg_perigee_deg.to_radians(),
-            o.true_anomaly_deg.to_radians(),
+            deg(o.inclination_deg),
+            deg(o.raan_deg),
+            deg(o.arg_perigee_deg),
+            deg(o.true_anomaly_deg),
         )?;
         Ok(CowellConfig {
             body,
@@ -190,13 +197,13 @@ impl PlantSpec {
         config.environment.gravity_gradient = self.orbit.gravity_gradient;
         config.seed = self.seed;
         if let Some(g) = &self.sensors.gyro {
-            let bias = Vector3::from(g.bias_deg_s).map(f64::to_radians);
+            let bias = Vector3::from(g.bias_deg_s.map(deg));
             config.sensors.rate_gyros.push(RateGyroConfig { initial_bias: bias, ..RateGyroConfig::default() });
         }
         if let Some(s) = &self.sensors.star_tracker {
             let mut st = StarTrackerConfig::default();
             if let Some(n) = s.noise_arcsec {
-                st.cross_boresight_noise = n * ARCSEC;
+                st.cross_boresight_noise = arcsec(n);
             }
             config.sensors.star_trackers.push(st);
         }

@@ -146,7 +146,11 @@ fn run_in_scratch(scenario: &Scenario, overrides: Overrides, mcap: Option<&Path>
     result
 }
 
-fn scenario_of(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<Py<Scenario>> {
+/// `scenario` as an `aocs.Scenario`: itself, or loaded from a path or TOML text.
+///
+/// # Errors
+/// `aocs.ScenarioError` from [`load_scenario`].
+pub fn scenario_of(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<Py<Scenario>> {
     match scenario.cast::<Scenario>() {
         Ok(s) => Ok(s.clone().unbind()),
         Err(_) => Py::new(py, load_scenario(py, scenario)?),

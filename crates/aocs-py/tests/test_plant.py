@@ -127,3 +127,89 @@ def test_propagate_releases_the_gil():
         done.set()
         t.join()
     assert seen >= 1000, seen
+
+
+REPO = __import__("pathlib").Path(__file__).resolve().parents[3]
+WHEELS = "".join(
+    f"""
+[[spacecraft.wheels]]
+axis = {axis}
+inertia_kg_m2 = 0.05
+max_torque_nm = 0.2
+max_speed_rpm = 6000.0
+initial_speed_rpm = {speed}
+"""
+    for axis, speed in [([1.0, 0.0, 0.0], 1000.0), ([0.0, 1.0, 0.0], -500.0), ([0.0, 0.0, 1.0], 2000.0)]
+)
+
+
+def scenario_text(orbit, dipole=(0.0, 0.0, 0.0), sensors=""):
+    """A tumbling spacecraft (I = diag(120, 100, 80) kg m^2) with three spinning wheels on
+    a 7000 km orbit."""
+    return f"""schema_version = 1
+name = "plant_from_scenario"
+[sim]
+duration_s = 100.0
+seed = 7
+[spacecraft]
+mass_kg = 150.0
+inertia_kg_m2 = [[120.0, 0.0, 0.0], [0.0, 100.0, 0.0], [0.0, 0.0, 80.0]]
+initial_rate_deg_s = [5.0, -3.0, 2.0]
+residual_dipole_am2 = {list(dipole)}
+{WHEELS}
+{sensors}
+[orbit]
+{orbit}
+"""
+
+
+def momentum_drift(plant, seconds=1000.0, dt=0.05):
+    h = plant.propagate(dt, int(round(seconds / dt)))["angular_momentum"]
+    return np.max(np.linalg.norm(h - h[0], axis=1)) / np.linalg.norm(h[0])
+
+
+def test_from_scenario_builds_the_runners_plant_of_a_shipped_scenario():
+    path = REPO / "configs" / "leo_rw_slew.toml"
+    plant = aocs.Plant.from_scenario(path)
+    assert plant.wheel_count == 4
+    assert np.allclose(plant.attitude_q, [0.2, -0.6, 0.5, 0.5916079783099616], atol=1e-12)
+    assert np.allclose(plant.body_rate, np.radians([5.0, 5.0, 5.0]), rtol=1e-15)
+    assert np.linalg.norm(plant.position) == pytest.approx(7078000.0, rel=1e-12)
+    s = plant.sense()
+    assert (len(s["rate_gyros"]), len(s["star_trackers"]), len(s["tachometers"])) == (1, 1, 4)
+    # The runner's first log sample is this truth.
+    run = aocs.run(path, ci=True, duration=1.0)
+    assert np.allclose(run.quaternion[0], plant.attitude_q, atol=1e-12)
+    assert np.allclose(run.wheel_speed_rpm[0], plant.wheel_speed * RPM, atol=1e-9)
+
+
+def test_from_scenario_takes_the_environment_of_the_scenario():
+    # Torque-free with the gravity gradient off: the Rust conservation test's bound.
+    assert momentum_drift(aocs.Plant.from_scenario(scenario_text("gravity_gradient = false"))) < 1e-10
+    # The gravity-gradient torque, about 3 w_o^2 (I_z - I_y) ~ 1e-4 N m on 15 N m s.
+    assert momentum_drift(aocs.Plant.from_scenario(scenario_text("gravity_gradient = true"))) > 1e-4
+    # The residual dipole is held on as the runner holds it: 10 A m^2 in ~3e-5 T.
+    magnetic = "gravity_gradient = false\nmagnetic = true"
+    assert momentum_drift(aocs.Plant.from_scenario(scenario_text(magnetic))) < 1e-10
+    assert momentum_drift(aocs.Plant.from_scenario(scenario_text(magnetic, dipole=(0.0, 0.0, 10.0)))) > 1e-3
+
+
+def test_from_scenario_seeds_the_noise_with_sim_seed_or_the_argument():
+    text = scenario_text("gravity_gradient = false", sensors="[spacecraft.sensors.gyro]\nnoise_deg_s = 0.01\n")
+
+    def gyro(**seed):
+        plant = aocs.Plant.from_scenario(aocs.load_scenario(text), **seed)
+        plant.step(0.1)
+        return plant.sense()["rate_gyros"][0]["value"]
+
+    assert np.array_equal(gyro(), gyro(seed=7))
+    assert not np.array_equal(gyro(seed=7), gyro(seed=8))
+
+
+def test_from_scenario_rejects_what_the_runner_rejects():
+    with pytest.raises(aocs.ScenarioError, match="orbit"):
+        aocs.Plant.from_scenario(scenario_text("eccentricity = 1.5"))
+    with pytest.raises(aocs.ScenarioError):
+        aocs.Plant.from_scenario("schema_version = 1\nname = \n")
+    with pytest.raises(TypeError):
+        aocs.Plant.from_scenario(42)

@@ -402,6 +402,9 @@ class Plant:
     """The simulation plant (truth model), from a dict with the scenario's keys."""
 
     def __init__(self, config: Mapping[str, Any]) -> None: ...
+    @staticmethod
+    def from_scenario(scenario: Union["Scenario", "PathLike"], seed: Optional[int] = None) -> "Plant":
+        """The plant of a whole scenario, as the runner builds it (noise seed default ``sim.seed``)."""
     def step(self, dt: float, wheel_torque: Optional[Vector] = None) -> None: ...
     def propagate(self, dt: float, steps: int, wheel_torque: Optional[Vector] = None) -> PlantHistory:
         """``steps`` steps without the GIL; the truth at the start and after each step."""
