@@ -11,160 +11,30 @@
 //! persistence P later; allowing two FSW cycles for sampling, the bound is
 //! `τ ln(R / (R − r_th)) + P + 2 Δt`.
 //!
-//! Sensors are the truth with white noise as in `fsw_three_axis.rs` (gyro 1e-5 rad/√s
-//! with a 5 deg/h bias, star tracker 5 arcsec, sun and magnetometer directions).
+//! The harness, with its sensors, is `three_axis_support`.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests may panic
 
+mod three_axis_support;
+
 use aocs::fsw::attitude::Quaternion;
 use aocs::fsw::events::EventKind;
-use aocs::fsw::fsw::{Fsw, FswConfig, Navigation, Reading, SensorFrame, StepOutput, Telecommand};
+use aocs::fsw::fsw::{FswConfig, StepOutput, Telecommand};
 use aocs::fsw::modes::fdir::{Detection, MonitorConfig};
 use aocs::fsw::modes::{Fault, ModeId};
-use aocs::plant::dynamics::{RigidBody, RigidBodyConfig, WheelConfig, to_scalar_last};
-use aocs::plant::environment::{TiltedDipole, TiltedDipoleConfig, magnetic_torque};
 use aocs::plant::ephemeris;
-use aocs::plant::orbit::{CentralBody, Elements, OrbitState, propagate_two_body};
-use aocs::plant::rng::NoiseStream;
-use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use nalgebra::{UnitQuaternion, Vector3};
+use three_axis_support::{DEG, Sim};
 
-const DEG: f64 = std::f64::consts::PI / 180.0;
-const ARCSEC: f64 = DEG / 3600.0;
 /// Fine-pointing settling before any fault is injected [s].
 const SETTLE: f64 = 300.0;
 
-/// The faults the harness can inject.
-#[derive(Debug, Clone, Copy, Default)]
-struct Injected {
-    /// Added to the gyro output [rad/s].
-    gyro_jump: Vector3<f64>,
-    /// Gyro reports invalid.
-    gyro_dead: bool,
-    /// Star tracker reports invalid.
-    tracker_dead: bool,
-    /// This wheel's motor delivers no torque.
-    wheel_dead: Option<usize>,
-}
-
-struct Sim {
-    body: RigidBody,
-    orbit: OrbitState,
-    field: TiltedDipole,
-    fsw: Fsw,
-    noise: NoiseStream,
-    bias: Vector3<f64>,
-    fault: Injected,
-    t: f64,
-    dt: f64,
-}
-
-impl Sim {
-    /// At rest 1 deg from the fine-pointing target, commanded to `fine_pointing`.
-    fn new(config: FswConfig) -> Self {
-        let set = config.wheels.unwrap().set;
-        let wheels = (0..set.count)
-            .map(|i| WheelConfig {
-                axis_body: Vector3::from(set.axes[i]),
-                spin_inertia: 0.05,
-                initial_speed: 0.0,
-                max_motor_torque: Some(0.2),
-            })
-            .collect();
-        let body = RigidBody::try_new(RigidBodyConfig {
-            inertia: Matrix3::from_diagonal(&Vector3::new(120.0, 100.0, 80.0)),
-            wheels,
-            initial_attitude: UnitQuaternion::from_euler_angles(0.5 * DEG, -0.5 * DEG, 0.5 * DEG),
-            initial_rate: Vector3::zeros(),
-            ..RigidBodyConfig::default()
-        })
-        .unwrap();
-        let elements = Elements {
-            semi_major_axis: 7.078e6,
-            eccentricity: 0.0,
-            inclination: 98.2 * DEG,
-            raan: 30.0 * DEG,
-            arg_perigee: 0.0,
-            mean_anomaly: 0.0,
-        };
-        let orbit = Elements::try_new(elements).unwrap().to_state(CentralBody::SIDI.mu);
-        let mut sim = Self {
-            body,
-            orbit,
-            field: TiltedDipole::try_new(TiltedDipoleConfig::default()).unwrap(),
-            fsw: Fsw::try_new(config).unwrap(),
-            noise: NoiseStream::new(7, 0),
-            bias: Vector3::new(5.0, -3.0, 4.0) * DEG / 3600.0,
-            fault: Injected::default(),
-            t: 0.0,
-            dt: config.period,
-        };
-        sim.step(&[Telecommand::GoToMode(ModeId::FinePointing)]);
-        sim
-    }
-
-    fn frame(&mut self) -> SensorFrame {
-        let a = self.body.dcm_body_from_inertial();
-        let q_true = self.attitude();
-        let sun_i = ephemeris::sun_direction(self.t);
-        let b_i = self.field.field_inertial(&self.orbit.position, self.t);
-        let st_noise = Quaternion::from_parts(&aocs::fsw::Vector3::from(self.noise.normal3(5.0 * ARCSEC) * 0.5), 1.0);
-        let gyro = self.body.body_rate() + self.bias + self.fault.gyro_jump + self.noise.normal3(1e-5 / self.dt.sqrt());
-        let mut frame = SensorFrame {
-            time: self.t,
-            gyro: Reading { valid: !self.fault.gyro_dead, value: gyro },
-            star_tracker: Reading { valid: !self.fault.tracker_dead, value: q_true * st_noise },
-            sun: Reading::valid(a * sun_i + self.noise.normal3(0.05 * DEG)),
-            coarse_sun: Reading::valid(a * sun_i + self.noise.normal3(1.0 * DEG)),
-            magnetometer: Reading::valid(a * b_i + self.noise.normal3(1e-7)),
-            navigation: Reading::valid(Navigation {
-                position: self.orbit.position,
-                velocity: self.orbit.velocity,
-                sun_direction: sun_i,
-                magnetic_field: b_i,
-            }),
-            ..SensorFrame::default()
-        };
-        for (r, w) in frame.wheel_speed.iter_mut().zip(self.body.wheel_speeds()) {
-            *r = Reading::valid(*w);
-        }
-        frame
-    }
-
-    fn step(&mut self, tcs: &[Telecommand]) -> StepOutput {
-        let frame = self.frame();
-        let out = self.fsw.step(&frame, tcs);
-        let b_body = self.body.dcm_body_from_inertial() * self.field.field_inertial(&self.orbit.position, self.t);
-        let torque = magnetic_torque(&out.commands.dipole, &b_body);
-        let mut motor = out.commands.wheel_torque;
-        if let Some(w) = self.fault.wheel_dead {
-            motor[w] = 0.0;
-        }
-        self.body.step(self.dt, &motor[..4], &torque);
-        self.orbit = propagate_two_body(&self.orbit, self.dt, CentralBody::SIDI.mu).unwrap();
-        self.t += self.dt;
-        out
-    }
-
-    fn attitude(&self) -> Quaternion {
-        Quaternion { q: to_scalar_last(&self.body.attitude()) }
-    }
-
-    /// Euler-axis angle between the true attitude and the FSW's target [rad].
-    fn pointing_error(&self, out: &StepOutput) -> f64 {
-        self.attitude().error_to(&out.telemetry.target).angle()
-    }
-
-    /// Runs `duration` [s] with no telecommand, calling `each` on every output.
-    fn run(&mut self, duration: f64, mut each: impl FnMut(&Self, &StepOutput)) -> StepOutput {
-        let end = self.t + duration - 0.5 * self.dt;
-        let mut out = self.step(&[]);
-        each(self, &out);
-        while self.t < end {
-            out = self.step(&[]);
-            each(self, &out);
-        }
-        out
-    }
+/// At rest 1 deg from the fine-pointing target, commanded to `fine_pointing`.
+fn start(config: FswConfig) -> Sim {
+    let attitude = UnitQuaternion::from_euler_angles(0.5 * DEG, -0.5 * DEG, 0.5 * DEG);
+    let mut sim = Sim::new(config, attitude, Vector3::zeros(), 7);
+    sim.step(&[Telecommand::GoToMode(ModeId::FinePointing)]);
+    sim
 }
 
 /// Detections logged in `out`.
@@ -215,7 +85,7 @@ fn gyro_bias_jump_is_flagged_within_its_bound_and_the_bias_re_estimated() {
     let check = config.fdir.gyro_check.unwrap();
     let jump = Vector3::new(0.0, 0.5 * DEG, 0.0);
     let bound = detection_bound(&check, jump.norm(), config.period);
-    let mut sim = Sim::new(config);
+    let mut sim = start(config);
     settle(&mut sim);
     let t0 = sim.t;
     sim.fault.gyro_jump = jump;
@@ -257,7 +127,7 @@ fn gyro_dropout_falls_back_to_safe_which_holds_the_sun_on_star_tracker_rates() {
     // between one cycle before `gap` and one after it; two cycles of margin.
     let bound = gap + 2.0 * config.period;
     let sun_axis = config.sun_pointing.body_axis;
-    let mut sim = Sim::new(config);
+    let mut sim = start(config);
     settle(&mut sim);
     let t0 = sim.t;
     sim.fault.gyro_dead = true;
@@ -284,7 +154,7 @@ fn star_tracker_outage_is_flagged_fine_pointing_continues_on_gyros_and_reacquire
     let gap = config.fdir.dropout.star_tracker.unwrap();
     let bound = gap + 2.0 * config.period;
     let outage = 2.0 * gap;
-    let mut sim = Sim::new(config);
+    let mut sim = start(config);
     settle(&mut sim);
     let t0 = sim.t;
     sim.fault.tracker_dead = true;
@@ -329,7 +199,7 @@ fn wheel_failure_mid_pointing_is_isolated_and_three_wheels_restore_pointing() {
     let limit = 0.01 * DEG;
     let p = config.pointing;
     let recovery = 1.5 * (10.0 * DEG / limit).ln() / (p.damping * p.natural_frequency);
-    let mut sim = Sim::new(config);
+    let mut sim = start(config);
     let start = settle(&mut sim);
     let target =
         start.telemetry.target * Quaternion::from_axis_angle(&aocs::fsw::Vector3::new(1.0, 1.0, 0.0), 10.0 * DEG);
