@@ -77,8 +77,147 @@ index = 0
 duration_s = 5.0
 "#;
 
+/// A valid momentum-bias and spinning spacecraft with every mission section present and
+/// its optional sub-tables empty, for the defaults of the keys [`MINIMAL`] lacks.
+const MISSION: &str = r#"
+schema_version = 1
+name = "mission"
+
+[sim]
+duration_s = 10.0
+
+[spacecraft]
+mass_kg = 2500.0
+inertia_kg_m2 = [[1000.0, 0.0, 0.0], [0.0, 1000.0, 0.0], [0.0, 0.0, 1250.0]]
+
+[[spacecraft.wheels]]
+axis = [0.0, 1.0, 0.0]
+inertia_kg_m2 = 0.07
+max_torque_nm = 0.1
+max_speed_rpm = 6000.0
+
+[[spacecraft.thrusters]]
+position_m = [0.0, 0.0, 1.0]
+direction = [0.0, -1.0, 0.0]
+force_n = 10.0
+[[spacecraft.thrusters]]
+position_m = [0.0, 0.0, 1.0]
+direction = [0.0, 1.0, 0.0]
+force_n = 10.0
+[[spacecraft.thrusters]]
+position_m = [0.0, 0.0, 1.0]
+direction = [1.0, 0.0, 0.0]
+force_n = 10.0
+[[spacecraft.thrusters]]
+position_m = [0.0, 0.0, 1.0]
+direction = [-1.0, 0.0, 0.0]
+force_n = 10.0
+[[spacecraft.thrusters]]
+position_m = [1.0, 0.0, 0.0]
+direction = [0.0, 1.0, 0.0]
+force_n = 10.0
+[[spacecraft.thrusters]]
+position_m = [1.0, 0.0, 0.0]
+direction = [0.0, -1.0, 0.0]
+force_n = 10.0
+
+[spacecraft.engine]
+thrust_n = 420.0
+isp_s = 320.0
+position_m = [-1.0, 0.0, 0.0]
+direction = [1.0, 0.0, 0.0]
+
+[spacecraft.sensors.gyro]
+
+[orbit]
+semi_major_axis_m = 42164000.0
+
+[fsw.thrusters.pwpf]
+gain = 1.0
+time_constant_s = 0.1
+u_on_nm = 1.5
+u_off_nm = 0.5
+
+[fsw.apogee_boost]
+delta_v_m_s = 490.0
+
+[fsw.momentum_wheel]
+nominal_momentum_nms = -35.0
+run_up_torque_nm = 0.04
+[fsw.momentum_wheel.pitch]
+[fsw.momentum_wheel.whecon]
+[fsw.momentum_wheel.dumping]
+start_nms = 1.0
+stop_nms = 0.2
+
+[fsw.spin]
+spin_rate_rpm = 0.5
+max_spin_torque_nm = 10.0
+[fsw.spin.anc]
+band_low_rad_s = 0.005
+band_high_rad_s = 0.02
+torque_nm = 10.0
+on_threshold_deg_s = 0.001
+off_threshold_deg_s = 0.0001
+[fsw.spin.despin]
+torque_nm = [10.0, 10.0, 10.0]
+dead_zone_deg_s = [0.01, 0.01, 0.01]
+[fsw.spin.precession]
+scheme = "small_kicks"
+jets = [0, 1, 2, 3]
+kick_angle_deg = 90.0
+precession_per_rotation_deg = 0.5
+intervals = 25
+
+[[timeline]]
+time_s = 1.0
+command = "load_burn"
+delta_v_m_s = 100.0
+max_duration_s = 600.0
+"#;
+
 fn err(text: &str) -> String {
     scenario::parse("x.toml", text).map(|_| ()).expect_err("must be rejected").to_string()
+}
+
+#[test]
+fn mission_scenario_parses_into_the_mission_sections() {
+    let s = scenario::parse("mission.toml", MISSION).unwrap();
+    let c = aocs::scenario::fsw_config::fsw_config(&s.edge).unwrap();
+    let (t, w) = (c.thrusters.unwrap(), c.momentum_wheel.unwrap());
+    assert_eq!(t.set.count, 6);
+    // One 10 N thruster at a 1 m arm gives 10 N·m about each axis: the PWPF output level.
+    assert_eq!(t.pwpf.unwrap().map(|p| p.u_max), [10.0; 3]);
+    // Sidi §8.3.2 design: k_x = T_dx/φ_ss − ω_o h with 5e-6 N·m, 0.05°, GEO.
+    let wo = (3.986e14f64 / 42_164_000f64.powi(3)).sqrt();
+    let kx = 5e-6 / 0.05f64.to_radians() - wo * 35.0;
+    assert!((w.whecon.gains.kx - kx).abs() < 1e-12 * kx.abs().max(1.0), "{}", w.whecon.gains.kx);
+    // Eq. 8.8.10 pitch gains for I_y = 1000 kg·m², wn = 0.05 rad/s, zeta = 0.7.
+    assert!((w.pitch.proportional - 2.5).abs() < 1e-12 && (w.pitch.derivative - 70.0).abs() < 1e-9);
+    let e = c.engine.unwrap();
+    assert_eq!((e.thrust, e.specific_impulse, e.initial_mass, e.delta_v), (420.0, 320.0, 2500.0, 490.0));
+    let p = c.spin.unwrap().precession.unwrap();
+    // Jet 2 (+X force at +Z) torques +Y by 10 N·m.
+    assert_eq!(p.planner.jets[2], [0.0, 10.0]);
+    assert!((p.planner.spin_rate - 0.5 * std::f64::consts::TAU / 60.0).abs() < 1e-15);
+}
+
+#[test]
+fn mission_sections_are_checked_against_the_spacecraft() {
+    let bad_bias = MISSION.replace("nominal_momentum_nms = -35.0", "nominal_momentum_nms = 35.0");
+    assert!(err(&bad_bias).contains("fsw.momentum_wheel.nominal_momentum_nms must put the bias along −Y_B"));
+    let engine = "[spacecraft.engine]\nthrust_n = 420.0\nisp_s = 320.0\nposition_m = [-1.0, 0.0, 0.0]\ndirection = [1.0, 0.0, 0.0]\n";
+    assert!(MISSION.contains(engine));
+    let no_engine = MISSION.replace(engine, "");
+    assert!(err(&no_engine).contains("fsw.apogee_boost needs [spacecraft.engine]"), "{}", err(&no_engine));
+    let tight = MISSION.replace("[fsw.momentum_wheel.whecon]", "[fsw.momentum_wheel.whecon]\nroll_error_deg = 10.0");
+    assert!(err(&tight).contains("fsw.momentum_wheel.whecon has no WHECON design"), "{}", err(&tight));
+    let jet = MISSION.replace("jets = [0, 1, 2, 3]", "jets = [0, 1, 2, 9]");
+    assert!(err(&jet).contains("fsw.spin.precession.jets[3] must name one of the 6 spacecraft.thrusters"));
+    let scheme = MISSION.replace("intervals = 25", "cycle = \"every_rotation\"");
+    assert!(err(&scheme).contains("fsw.spin.precession.intervals is required by scheme small_kicks"));
+    let burn = MISSION.replace("max_duration_s = 600.0", "");
+    assert!(err(&burn).contains("timeline[0].max_duration_s is required by command load_burn"));
 }
 
 #[test]
@@ -156,8 +295,8 @@ fn value_at<'a>(v: &'a toml::Value, pattern: &str) -> Option<&'a toml::Value> {
 
 #[test]
 fn documented_defaults_are_the_parser_defaults() {
-    let s = scenario::parse("minimal.toml", MINIMAL).unwrap();
-    let parsed = toml::Value::try_from(&s.edge).unwrap();
+    let parse = |text| toml::Value::try_from(&scenario::parse("fixture.toml", text).unwrap().edge).unwrap();
+    let (minimal, mission) = (parse(MINIMAL), parse(MISSION));
     let mut checked = 0;
     for k in KEYS {
         let Presence::Value(default) = k.default else { continue };
@@ -165,7 +304,9 @@ fn documented_defaults_are_the_parser_defaults() {
             continue;
         }
         let expected: toml::Value = toml::from_str::<toml::Table>(&format!("v = {default}")).unwrap()["v"].clone();
-        let got = value_at(&parsed, k.path).unwrap_or_else(|| panic!("{} missing after parse", k.path));
+        let got = value_at(&minimal, k.path)
+            .or_else(|| value_at(&mission, k.path))
+            .unwrap_or_else(|| panic!("{} missing after parse", k.path));
         assert_eq!(got, &expected, "default of {}", k.path);
         checked += 1;
     }

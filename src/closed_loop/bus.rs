@@ -4,6 +4,7 @@
 //! (DESIGN.md, "The data path"), with the conversions a real interface unit makes.
 
 use aocs_fsw::attitude::Quaternion;
+use aocs_fsw::estimation::angles_from_nadir;
 use aocs_fsw::fsw::{Commands, EarthAngles, Navigation, Reading, SensorFrame};
 use aocs_plant::dynamics::to_scalar_last;
 use aocs_plant::sensors::{Reading as PlantReading, SensorTruth};
@@ -70,7 +71,7 @@ impl Bus {
             coarse_sun: self.coarse_sun_direction(outputs),
             earth: outputs.earth_sensors.first().map_or_else(Reading::default, |r| Reading {
                 valid: r.valid,
-                value: EarthAngles { roll: r.value.roll, pitch: r.value.pitch },
+                value: earth_angles(r.value.roll, r.value.pitch),
             }),
             magnetometer: rotated(self.magnetometer, outputs.magnetometers.first()),
             navigation: Reading::valid(Navigation {
@@ -131,6 +132,14 @@ impl Bus {
         out.torquer_dipoles.extend(self.residual);
         out.engine_on = commands.engine_on;
     }
+}
+
+/// The plant's horizon angles (φ = atan2(n_y, n_z), θ = asin(−n_x) of the nadir `n`,
+/// Sidi §B.2) as the flight software's earth angles (θ = atan2(−n_x, n_z)): through the
+/// nadir `n = (−sin θ, sin φ cos θ, cos φ cos θ)`. The two agree to first order.
+fn earth_angles(roll: f64, pitch: f64) -> EarthAngles {
+    let n = Vector3::new(-pitch.sin(), roll.sin() * pitch.cos(), roll.cos() * pitch.cos());
+    angles_from_nadir(&n)
 }
 
 /// A three-axis reading in sensor axes, into body axes through `sensor_from_body`.

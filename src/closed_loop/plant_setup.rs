@@ -8,9 +8,10 @@
 
 use aocs_plant::PlantConfig;
 use aocs_plant::dynamics::{RigidBodyConfig, WheelConfig, from_scalar_last};
+use aocs_plant::environment::EngineConfig;
 use aocs_plant::environment::{Surface, TiltedDipoleConfig};
 use aocs_plant::orbit::{CentralBody, CowellConfig, Elements, Perturbations};
-use aocs_plant::plant::{MagneticFieldModel, ThrusterConfig, TorquerConfig};
+use aocs_plant::plant::{MagneticFieldModel, PlantEngineConfig, ThrusterConfig, TorquerConfig};
 use aocs_plant::sensors::{
     ChannelConfig, CoarseSunSensorConfig, EarthSensorConfig, FineSunSensorConfig, MagnetometerConfig, RateGyroConfig,
     StarTrackerConfig, WheelTachometerConfig,
@@ -18,7 +19,7 @@ use aocs_plant::sensors::{
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
 use crate::scenario::edge::{Sensors, Spacecraft};
-use crate::scenario::si::{arcsec, deg, rpm};
+use crate::scenario::si::{STANDARD_GRAVITY_M_S2, arcsec, deg, rpm};
 use crate::scenario::{Scenario, edge};
 
 /// Seconds per day, for the epoch [s/day].
@@ -132,6 +133,22 @@ fn sensors(x: &Sensors, fsw_period: f64, wheels: usize) -> aocs_plant::plant::Se
     suite
 }
 
+/// The apogee engine: thrust along its nominal direction turned by the misalignment,
+/// applied at `position_m` (a misaligned thrust line gives the disturbance torque the
+/// apogee-boost mode must hold against, Sidi §1.2.1).
+fn engine(e: &edge::Engine) -> PlantEngineConfig {
+    PlantEngineConfig {
+        engine: EngineConfig {
+            thrust: e.thrust_n,
+            application_point_body: v3(e.position_m),
+            nominal_direction_body: v3(e.direction).normalize(),
+            misalignment_angle: deg(e.misalignment_deg),
+            misalignment_azimuth: deg(e.misalignment_azimuth_deg),
+        },
+        isp: e.isp_s,
+    }
+}
+
 /// The residual dipole as a rod along it, or `None` when off or zero [A·m²].
 pub fn residual_rod(s: &Scenario) -> Option<TorquerConfig> {
     let m = v3(s.edge.spacecraft.residual_dipole_am2);
@@ -192,6 +209,8 @@ pub fn plant_config(s: &Scenario, seed: u64) -> Result<PlantConfig, String> {
         .map(|t| TorquerConfig { axis_body: v3(t.axis).normalize(), max_dipole: t.max_dipole_am2 })
         .chain(residual_rod(s))
         .collect();
+    config.engine = sc.engine.as_ref().map(engine);
+    config.standard_gravity = STANDARD_GRAVITY_M_S2;
     config.sensors = sensors(&sc.sensors, fsw_period, sc.wheels.len());
     config.seed = seed;
     Ok(config)

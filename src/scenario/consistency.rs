@@ -45,6 +45,24 @@ pub fn check(s: &ScenarioFile) -> Result<(), Failure> {
     Ok(())
 }
 
+/// Checks that exactly the arguments `needs` of a variant (`what`, e.g. `command
+/// set_mode`) are present among `given` (name, present) under `at`.
+///
+/// # Errors
+/// The first argument missing or not used.
+pub fn arguments(at: &KeyPath, given: &[(&str, bool)], needs: &[&str], what: &str) -> Result<(), Failure> {
+    for (name, present) in given {
+        let needed = needs.contains(name);
+        if needed && !present {
+            return Err((at.key(name), format!("is required by {what}")));
+        }
+        if !needed && *present {
+            return Err((at.key(name), format!("is not used by {what}")));
+        }
+    }
+    Ok(())
+}
+
 fn path(text: &str) -> KeyPath {
     KeyPath::parse(text)
 }
@@ -213,21 +231,19 @@ fn check_timeline_entry(s: &ScenarioFile, at: &KeyPath, e: &TimelineEntry) -> Re
         CommandKind::SetMode => (&["mode"], "set_mode"),
         CommandKind::PointAt => (&["target_euler_deg"], "point_at"),
         CommandKind::SetWheelHealth => (&["wheel", "healthy"], "set_wheel_health"),
+        CommandKind::LoadBurn => (&["delta_v_m_s", "max_duration_s"], "load_burn"),
     };
     let given = [
         ("mode", e.mode.is_some()),
         ("target_euler_deg", e.target_euler_deg.is_some()),
         ("wheel", e.wheel.is_some()),
         ("healthy", e.healthy.is_some()),
+        ("delta_v_m_s", e.delta_v_m_s.is_some()),
+        ("max_duration_s", e.max_duration_s.is_some()),
     ];
-    for (field, present) in given {
-        let needed = needs.contains(&field);
-        if needed && !present {
-            return Err((at.key(field), format!("is required by command {name}")));
-        }
-        if !needed && present {
-            return Err((at.key(field), format!("is not used by command {name}")));
-        }
+    arguments(at, &given, needs, &format!("command {name}"))?;
+    if e.command == CommandKind::LoadBurn && s.fsw.apogee_boost.is_none() {
+        return Err((at.key("command"), "load_burn needs [fsw.apogee_boost]".to_owned()));
     }
     if let Some(mode) = &e.mode {
         check_mode(at.key("mode"), mode)?;

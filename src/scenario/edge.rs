@@ -116,6 +116,9 @@ pub struct Spacecraft {
     /// Thrusters.
     #[serde(default)]
     pub thrusters: Vec<Thruster>,
+    /// Apogee (liquid apogee) engine.
+    #[serde(default)]
+    pub engine: Option<Engine>,
     /// Magnetic torquers.
     #[serde(default)]
     pub torquers: Vec<Torquer>,
@@ -165,6 +168,26 @@ pub struct Thruster {
 
 fn default_isp_s() -> f64 {
     220.0
+}
+
+/// `[spacecraft.engine]`: the apogee engine (Sidi §1.2.1: 420 N) as the plant models it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Engine {
+    /// Thrust [N].
+    pub thrust_n: f64,
+    /// Specific impulse [s].
+    pub isp_s: f64,
+    /// Where the nominal thrust line is applied, from the centre of mass, body axes [m].
+    pub position_m: [f64; 3],
+    /// Nominal thrust direction, body axes (normalised on load) [-].
+    pub direction: [f64; 3],
+    /// Angle between the actual and the nominal thrust direction [deg].
+    #[serde(default)]
+    pub misalignment_deg: f64,
+    /// Azimuth of the misalignment about the nominal direction [deg].
+    #[serde(default)]
+    pub misalignment_azimuth_deg: f64,
 }
 
 /// `[[spacecraft.torquers]]`.
@@ -363,6 +386,12 @@ pub struct TimelineEntry {
     /// Whether the wheel may be used (`set_wheel_health`).
     #[serde(default)]
     pub healthy: Option<bool>,
+    /// Velocity increment of the next apogee burn (`load_burn`) [m/s].
+    #[serde(default)]
+    pub delta_v_m_s: Option<f64>,
+    /// Longest duration of the next apogee burn (`load_burn`) [s].
+    #[serde(default)]
+    pub max_duration_s: Option<f64>,
 }
 
 /// Telecommands a timeline can send (the flight software's `Telecommand`s).
@@ -376,6 +405,9 @@ pub enum CommandKind {
     PointAt,
     /// Mark a wheel failed or recovered (needs `wheel` and `healthy`).
     SetWheelHealth,
+    /// Load the next apogee burn, active at once (needs `delta_v_m_s` and
+    /// `max_duration_s`).
+    LoadBurn,
 }
 
 /// `[[faults]]`: one fault injected into the plant at a time.

@@ -3,6 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::edge_mission::{ApogeeBoost, MomentumWheel, Spin, Thrusters};
+
 /// `[fsw]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -34,6 +36,18 @@ pub struct Fsw {
     /// Magnetic unloading (absent: none).
     #[serde(default)]
     pub unloading: Option<Unloading>,
+    /// The flight software's use of the thrusters (absent: none).
+    #[serde(default)]
+    pub thrusters: Option<Thrusters>,
+    /// The apogee boost (absent: none; needs `[spacecraft.engine]`).
+    #[serde(default)]
+    pub apogee_boost: Option<ApogeeBoost>,
+    /// The momentum wheel and the bias loops (absent: none).
+    #[serde(default)]
+    pub momentum_wheel: Option<MomentumWheel>,
+    /// The spin-stabilised modes (absent: none).
+    #[serde(default)]
+    pub spin: Option<Spin>,
     /// The mission sequence: the rules of every mode used (`safe` is added, terminal,
     /// when not listed).
     #[serde(default)]
@@ -52,6 +66,10 @@ impl Default for Fsw {
             slew: Slew::default(),
             wheels: Wheels::default(),
             unloading: None,
+            thrusters: None,
+            apogee_boost: None,
+            momentum_wheel: None,
+            spin: None,
             modes: Vec::new(),
         }
     }

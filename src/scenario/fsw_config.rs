@@ -14,9 +14,10 @@ use aocs_fsw::modes::{
 };
 use aocs_fsw::momentum::{MagneticUnloadingConfig, NullSpaceTarget, UnloadTriggerConfig};
 
-use super::consistency::Failure;
+use super::consistency::{Failure, arguments};
 use super::edge::ScenarioFile;
 use super::edge_fsw::{self, GuardKind, Saturation};
+use super::fsw_mission;
 use super::path::KeyPath;
 use super::si::{arcsec, deg, quaternion_321, rpm};
 
@@ -76,15 +77,7 @@ fn guard(path: &KeyPath, t: &edge_fsw::Transition) -> Result<Guard, Failure> {
         GuardKind::WheelAtSpeed => &["wheel_fraction"],
         GuardKind::BurnComplete => &[],
     };
-    for (name, present) in args {
-        let needed = needs.contains(&name);
-        if needed && !present {
-            return Err((path.key(name), "is required by this guard".to_owned()));
-        }
-        if !needed && present {
-            return Err((path.key(name), "is not used by this guard".to_owned()));
-        }
-    }
+    arguments(path, &args, needs, "this guard")?;
     let g = |v: Option<f64>| v.unwrap_or_default();
     Ok(match t.guard {
         GuardKind::AttitudeAndRateBelow => {
@@ -237,8 +230,9 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
         },
         trigger: UnloadTriggerConfig { start: u.start_nms, stop: u.stop_nms },
     });
+    let period = 1.0 / s.sim.fsw_rate_hz;
     let config = FswConfig {
-        period: 1.0 / s.sim.fsw_rate_hz,
+        period,
         inertia: Vector3::new(j[0][0], j[1][1], j[2][2]),
         sequence: sequence(s)?,
         input_limits: InputLimits::default(),
@@ -282,10 +276,10 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
             max_acceleration: deg(f.slew.max_acceleration_deg_s2),
         },
         initial_target: quaternion_321(f.initial_target_euler_deg.map(deg)),
-        thrusters: None,
-        engine: None,
-        momentum_wheel: None,
-        spin: None,
+        thrusters: fsw_mission::thrusters(s, period)?,
+        engine: fsw_mission::engine(s)?,
+        momentum_wheel: fsw_mission::momentum_wheel(s, period)?,
+        spin: fsw_mission::spin(s, period)?,
     };
     if config.unloading.is_some() && (config.wheels.is_none() || config.max_dipole.is_none()) {
         return Err((at("fsw.unloading"), "needs three or more spacecraft.wheels and spacecraft.torquers".to_owned()));

@@ -8,8 +8,10 @@
 pub mod consistency;
 pub mod edge;
 pub mod edge_fsw;
+pub mod edge_mission;
 pub mod error;
 pub mod fsw_config;
+pub mod fsw_mission;
 pub mod keys;
 pub mod path;
 pub mod si;

@@ -1,12 +1,22 @@
 //! The scenario in SI units: the only place degrees, rpm and arcseconds are converted.
 
 use aocs_fsw::attitude::{EulerAngles, EulerSequence, Quaternion};
-use aocs_fsw::fsw::Telecommand;
+use aocs_fsw::fsw::{ParameterTable, Telecommand};
 use aocs_fsw::modes::ModeId;
 
 use super::Scenario;
 use super::consistency::steps_per_period;
 use super::edge::{CommandKind, FaultKind, Pass, SensorKind};
+
+/// Gravity of the specific-impulse definition, the same for the plant's propellant
+/// flow and the flight software's burn model [m/s²].
+pub const STANDARD_GRAVITY_M_S2: f64 = 9.81;
+
+/// Mean motion `n = √(μ/a³)` of an orbit of semi-major axis `a` [m] about the plant's
+/// earth [rad/s].
+pub fn mean_motion(a: f64) -> f64 {
+    (aocs_plant::orbit::CentralBody::SIDI.mu / a.powi(3)).sqrt()
+}
 
 /// Degrees to radians.
 pub fn deg(v: f64) -> f64 {
@@ -182,6 +192,13 @@ impl Scenario {
                     CommandKind::SetWheelHealth => Telecommand::SetWheelHealth {
                         wheel: u8::try_from(e.wheel.unwrap_or(0)).unwrap_or(u8::MAX),
                         healthy: e.healthy.unwrap_or(true),
+                    },
+                    CommandKind::LoadBurn => Telecommand::LoadParameters {
+                        activate_at: e.time_s,
+                        table: ParameterTable::ApogeeBurn {
+                            delta_v: e.delta_v_m_s.unwrap_or_default(),
+                            max_duration: e.max_duration_s.unwrap_or_default(),
+                        },
                     },
                 },
             })

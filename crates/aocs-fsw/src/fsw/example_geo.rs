@@ -66,8 +66,9 @@ fn geo_whecon() -> WheconGains {
 }
 
 /// Integrating modulator: `K/τ = 1 /s` with τ = 10⁶ s makes the filter the integral of
-/// the impulse error; it fires one `bit` [N·m·s] of a `torque` [N·m] thruster at a time.
-fn impulse_bit_modulator(bit: f64, torque: f64) -> PwpfConfig {
+/// the impulse error; it fires one `bit` [N·m·s] of a `torque` [N·m] thruster at a time
+/// (the modulators of [`MomentumWheelConfig::modulator`]).
+pub fn impulse_bit_modulator(bit: f64, torque: f64) -> PwpfConfig {
     PwpfConfig { gain: 1.0e6, time_constant: 1.0e6, u_on: bit, u_off: 0.0, u_max: torque }
 }
 

@@ -27,7 +27,7 @@ pub use config::{
     EngineConfig, EstimatorConfig, FswConfig, MomentumWheelConfig, PointingConfig, PrecessionSetup, RateDampingConfig,
     SlewLimits, SpinConfig, SunPointingConfig, ThrustersConfig, UnloadingConfig, WheelsConfig,
 };
-pub use example_geo::six_thruster_set;
+pub use example_geo::{impulse_bit_modulator, six_thruster_set};
 pub use executive::{ActiveParameters, Fsw, MAX_TELECOMMANDS_PER_STEP};
 pub use input_check::{CheckedFrame, InputLimits, check_frame};
 pub use sensor_frame::{EarthAngles, Navigation, Reading, SensorFrame};

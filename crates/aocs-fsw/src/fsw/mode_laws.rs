@@ -239,9 +239,9 @@ impl Fsw {
         let earth = f.earth.valid.then_some(&f.earth.value);
         let command = self.bias.as_mut().map(|b| b.step(earth, speed, dt)).unwrap_or_default();
         let angles = command.filtered;
-        let orbit_rate = orbit_frame(&f.navigation.value.position, &f.navigation.value.velocity)
-            .filter(|_| f.navigation.valid)
-            .map_or(Vector3::zeros(), |r| r.rate);
+        let orbit =
+            orbit_frame(&f.navigation.value.position, &f.navigation.value.velocity).filter(|_| f.navigation.valid);
+        let orbit_rate = orbit.map_or(Vector3::zeros(), |r| r.rate);
         let law = LawOutput {
             error: Vector3::new(angles.roll, angles.pitch, 0.0),
             error_angle: libm::hypot(angles.roll, angles.pitch),
@@ -252,6 +252,9 @@ impl Fsw {
             ..Default::default()
         };
         let mut c = Control::torque(command.thruster_torque, law, Route::Thrusters(Modulation::Bias));
+        // The reference of the bias modes is the orbit frame (roll, pitch, yaw errors in
+        // telemetry are those of Ch. 8), though only roll and pitch are measured.
+        c.reference = orbit;
         c.wheel_torque = Some(command.wheel_torque);
         c
     }
