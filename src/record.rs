@@ -24,6 +24,8 @@ pub struct Sample<'a> {
     pub wheel_speed: &'a [f64],
     /// Wheel angular momenta [N·m·s].
     pub wheel_momentum: &'a [f64],
+    /// True body +Z axis in inertial axes (the spin axis of a spinner) [-].
+    pub spin_axis: [f64; 3],
 }
 
 /// A mode transition.
@@ -103,6 +105,10 @@ pub struct Record {
     pub telecommands: u64,
     /// Simulation time reached [s].
     pub time: f64,
+    /// Body +Z in inertial axes at the first sample [-].
+    pub initial_spin_axis: Option<[f64; 3]>,
+    /// Body +Z in inertial axes at the last sample [-].
+    pub final_spin_axis: [f64; 3],
 }
 
 fn peak(acc: Option<[f64; 3]>, e: [f64; 3]) -> [f64; 3] {
@@ -147,6 +153,8 @@ impl Record {
         }
         self.final_error = s.attitude_error;
         self.final_rate = s.rate;
+        self.initial_spin_axis.get_or_insert(s.spin_axis);
+        self.final_spin_axis = s.spin_axis;
         grow_max(&mut self.peak_wheel_speed, s.wheel_speed);
         grow_max(&mut self.peak_wheel_momentum, s.wheel_momentum);
     }
@@ -169,6 +177,14 @@ impl Record {
         self.faults.push(f);
     }
 
+    /// Angle between body +Z at the first and at the last sample [rad]: how far a
+    /// spinner's spin axis moved (0 before any sample).
+    pub fn spin_axis_travel(&self) -> f64 {
+        let a = nalgebra::Vector3::from(self.initial_spin_axis.unwrap_or(self.final_spin_axis));
+        let b = nalgebra::Vector3::from(self.final_spin_axis);
+        a.cross(&b).norm().atan2(a.dot(&b))
+    }
+
     /// Total thruster on-time [s].
     pub fn total_on_time(&self) -> f64 {
         self.thrusters.iter().map(|t| t.on_time).fold(0.0, |a, b| a + b)
@@ -188,6 +204,7 @@ mod tests {
             rate: 0.0,
             wheel_speed: &[1.0, -3.0],
             wheel_momentum: &[0.1, -0.3],
+            spin_axis: [0.0, time.to_radians().sin(), time.to_radians().cos()],
         });
     }
 
@@ -206,6 +223,8 @@ mod tests {
         assert!((peak[1].to_degrees() - 0.2).abs() < 1e-9);
         assert!((r.peak_pointing_error.unwrap()[1].to_degrees() - 10.0).abs() < 1e-9);
         assert_eq!(r.peak_wheel_speed, vec![1.0, 3.0]);
+        // The axis turned 1 deg per sample about X.
+        assert!((r.spin_axis_travel().to_degrees() - 100.0).abs() < 1e-9);
     }
 
     #[test]

@@ -79,6 +79,16 @@ pub fn evaluate(criteria: &Criteria, record: &Record) -> Vec<CriterionResult> {
     upper("max_final_rate_deg_s", record.final_rate.to_degrees(), criteria.max_final_rate.map(f64::to_degrees));
     upper("max_wheel_speed_rpm", to_rpm(max_of(&record.peak_wheel_speed)), criteria.max_wheel_speed.map(to_rpm));
     upper("max_thruster_on_time_s", record.total_on_time(), criteria.max_thruster_on_time);
+    let travel = record.spin_axis_travel().to_degrees();
+    upper("max_spin_axis_travel_deg", travel, criteria.max_spin_axis_travel.map(f64::to_degrees));
+    if let Some(limit) = criteria.min_spin_axis_travel.map(f64::to_degrees) {
+        out.push(CriterionResult {
+            name: "min_spin_axis_travel_deg",
+            value: json!(travel),
+            limit: json!(limit),
+            passed: travel >= limit,
+        });
+    }
     out
 }
 
@@ -152,6 +162,7 @@ pub fn build(id: &RunId<'_>, record: &Record, criteria: &Criteria, exit: &ExitRe
         m.insert(format!("thruster.{i}.propellant_kg"), num(t.propellant));
     }
     m.insert("thruster_on_time_s".into(), num(record.total_on_time()));
+    m.insert("spin_axis_travel_deg".into(), num(record.spin_axis_travel().to_degrees()));
     m.insert("propellant_kg".into(), num(record.thrusters.iter().map(|t| t.propellant).fold(0.0, |a, b| a + b)));
     let results = evaluate(criteria, record);
     let all = results.iter().all(|r| r.passed);
@@ -197,6 +208,7 @@ mod tests {
                 rate: 0.001,
                 wheel_speed: &[100.0],
                 wheel_momentum: &[1.0],
+                spin_axis: [0.0, 0.0, 1.0],
             });
         }
         r

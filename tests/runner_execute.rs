@@ -68,6 +68,7 @@ impl Simulation for Coast {
                 rate: self.rate,
                 wheel_speed: &[],
                 wheel_momentum: &[],
+                spin_axis: [0.0, 0.0, 1.0],
             });
         }
         if out.log_step {

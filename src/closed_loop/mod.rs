@@ -148,7 +148,15 @@ impl ClosedLoop {
             rate: self.plant.body_rate().norm(),
             wheel_speed: speeds,
             wheel_momentum: &momenta,
+            spin_axis: self.spin_axis(),
         });
+    }
+
+    /// True body +Z in inertial axes [-].
+    fn spin_axis(&self) -> [f64; 3] {
+        let q_true = Quaternion { q: to_scalar_last(&self.plant.attitude()) };
+        let z = q_true.conjugate().ref_to_body(&nalgebra::Vector3::z());
+        [z.x, z.y, z.z]
     }
 
     /// The true pointing error against the FSW's target, `2 q_vec` of the error

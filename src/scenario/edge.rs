@@ -493,6 +493,13 @@ pub struct Pass {
     /// Largest allowed total thruster on-time [s].
     #[serde(default)]
     pub max_thruster_on_time_s: Option<f64>,
+    /// Smallest allowed angle between body +Z at the start and at the end (how far a
+    /// spinner's axis was precessed) [deg].
+    #[serde(default)]
+    pub min_spin_axis_travel_deg: Option<f64>,
+    /// Largest allowed angle between body +Z at the start and at the end [deg].
+    #[serde(default)]
+    pub max_spin_axis_travel_deg: Option<f64>,
 }
 
 /// `[ci]`: the shorter variant of the scenario for the test suite.

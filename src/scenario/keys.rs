@@ -815,6 +815,22 @@ pub const KEYS: &[KeyInfo] = &[
     key("pass.max_final_rate_deg_s", "float", "deg/s", Absent, Positive, "largest body rate magnitude at the end"),
     key("pass.max_wheel_speed_rpm", "float", "rpm", Absent, Positive, "largest wheel speed over the run"),
     key("pass.max_thruster_on_time_s", "float", "s", Absent, NonNegative, "largest total thruster on-time"),
+    key(
+        "pass.min_spin_axis_travel_deg",
+        "float",
+        "deg",
+        Absent,
+        NonNegative,
+        "smallest angle of body +Z (the spin axis) between start and end",
+    ),
+    key(
+        "pass.max_spin_axis_travel_deg",
+        "float",
+        "deg",
+        Absent,
+        NonNegative,
+        "largest angle of body +Z (the spin axis) between start and end",
+    ),
     table("ci", Absent, "shorter variant for the test suite (`aocs run --ci`)"),
     key("ci.duration_s", "float", "s", Required, Positive, "simulated duration of the CI variant"),
     table("ci.pass", Value("{}"), "criteria of the CI variant (replace [pass])"),
@@ -825,6 +841,8 @@ pub const KEYS: &[KeyInfo] = &[
     key("ci.pass.max_final_rate_deg_s", "float", "deg/s", Absent, Positive, PASS_DOC),
     key("ci.pass.max_wheel_speed_rpm", "float", "rpm", Absent, Positive, PASS_DOC),
     key("ci.pass.max_thruster_on_time_s", "float", "s", Absent, NonNegative, PASS_DOC),
+    key("ci.pass.min_spin_axis_travel_deg", "float", "deg", Absent, NonNegative, PASS_DOC),
+    key("ci.pass.max_spin_axis_travel_deg", "float", "deg", Absent, NonNegative, PASS_DOC),
 ];
 
 /// The metadata of the key whose pattern (`a.b[].c`) is `pattern`.

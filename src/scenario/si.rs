@@ -122,6 +122,10 @@ pub struct Criteria {
     pub max_wheel_speed: Option<f64>,
     /// Largest total thruster on-time [s].
     pub max_thruster_on_time: Option<f64>,
+    /// Smallest angle between body +Z at the start and at the end [rad].
+    pub min_spin_axis_travel: Option<f64>,
+    /// Largest angle between body +Z at the start and at the end [rad].
+    pub max_spin_axis_travel: Option<f64>,
 }
 
 impl From<&Pass> for Criteria {
@@ -134,6 +138,8 @@ impl From<&Pass> for Criteria {
             max_final_rate: p.max_final_rate_deg_s.map(deg),
             max_wheel_speed: p.max_wheel_speed_rpm.map(rpm),
             max_thruster_on_time: p.max_thruster_on_time_s,
+            min_spin_axis_travel: p.min_spin_axis_travel_deg.map(deg),
+            max_spin_axis_travel: p.max_spin_axis_travel_deg.map(deg),
         }
     }
 }
