@@ -3,7 +3,8 @@
 //! Sensor mounting: the gyro, star tracker, earth sensor and magnetometer are aligned
 //! with the body axes; the fine sun sensor looks along its configured boresight; the
 //! coarse sun sensors are six cosine detectors on the faces ±X, ±Y, ±Z (the usual
-//! 4π-steradian set, Sidi App. B.3). A residual dipole is one more rod, always on
+//! 4π-steradian set, Sidi App. B.3). The gyro and the earth sensor sample at the FSW
+//! rate. A residual dipole is one more rod, always on
 //! at its magnitude, after the scenario's torquers.
 
 use aocs_plant::PlantConfig;
@@ -122,7 +123,12 @@ fn sensors(x: &Sensors, fsw_period: f64, wheels: usize) -> aocs_plant::plant::Se
     }
     if let Some(es) = &x.earth_sensor {
         let axis = ChannelConfig { noise: deg(es.noise_deg), ..ChannelConfig::IDEAL };
-        suite.earth_sensors.push(EarthSensorConfig { roll: axis, pitch: axis, ..EarthSensorConfig::default() });
+        suite.earth_sensors.push(EarthSensorConfig {
+            roll: axis,
+            pitch: axis,
+            period: fsw_period,
+            ..EarthSensorConfig::default()
+        });
     }
     if let Some(m) = &x.magnetometer {
         let axis = ChannelConfig { noise: m.noise_nt * 1e-9, range: 65e-6, ..ChannelConfig::IDEAL };
