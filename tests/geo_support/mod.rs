@@ -1,6 +1,6 @@
-//! Closed loop of `FswConfig::example_geo()` against the full `aocs_plant::Plant`: the
-//! bus conversions (plant sensor outputs -> `SensorFrame`, `Commands` -> plant inputs),
-//! the GTO geometry of the tests, and the compression of pure coasting.
+//! Closed loop of `FswConfig::example_geo()` against the full `aocs_plant::Plant` through
+//! the runner's bus (`aocs::closed_loop::bus`: plant sensor outputs -> `SensorFrame`,
+//! `Commands` -> plant inputs), the GTO geometry of the tests, and the compression of pure coasting.
 //!
 //! Plant: rigid body (1800, 1000, 2000) kg·m² with a 0.07 kg·m² momentum wheel on
 //! +Y_B; two-body Cowell orbit with the mass falling with the propellant; the six 10 N
@@ -12,9 +12,10 @@
 
 #![allow(dead_code, clippy::unwrap_used, clippy::expect_used)]
 
+use aocs::closed_loop::bus::Bus;
 use aocs::fsw::attitude::Quaternion;
 use aocs::fsw::estimation::angles_from_nadir;
-use aocs::fsw::fsw::{Fsw, FswConfig, Navigation, Reading, SensorFrame, StepOutput, Telecommand};
+use aocs::fsw::fsw::{Fsw, FswConfig, Reading, SensorFrame, StepOutput, Telecommand};
 use aocs::plant::dynamics::{RigidBodyConfig, WheelConfig, to_scalar_last};
 use aocs::plant::environment::EngineConfig;
 use aocs::plant::orbit::{CentralBody, CowellConfig, Elements, OrbitState, Perturbations, propagate_two_body};
@@ -64,6 +65,9 @@ pub struct GeoSim {
     /// The earth sensor is masked invalid (forced fault).
     pub earth_failed: bool,
     pub last: Option<StepOutput>,
+    /// The runner's plant/FSW interface for this plant.
+    pub bus: Bus,
+    inputs: ActuatorInputs,
 }
 
 /// Minutes before apogee at which the test GTO has nadir perpendicular to the sun: the
@@ -205,7 +209,10 @@ fn plant_config(config: &FswConfig, orbit: OrbitState, epoch: f64, carried: Carr
 impl GeoSim {
     /// A loop starting at on-board time 0 in `orbit`.
     pub fn new(config: FswConfig, orbit: OrbitState, carried: Carried) -> Self {
-        let plant = Plant::try_new(plant_config(&config, orbit, EPOCH, carried, 7)).unwrap();
+        let plant_config = plant_config(&config, orbit, EPOCH, carried, 7);
+        let bus = Bus::new(&plant_config, 0, None);
+        let inputs = ActuatorInputs::zeros(plant_config.body.wheels.len(), plant_config.thrusters.len(), 0);
+        let plant = Plant::try_new(plant_config).unwrap();
         Self {
             plant,
             fsw: Fsw::try_new(config).unwrap(),
@@ -216,6 +223,8 @@ impl GeoSim {
             segment: 0,
             earth_failed: false,
             last: None,
+            bus,
+            inputs,
         }
     }
 
@@ -244,40 +253,15 @@ impl GeoSim {
         self.compress_to(next);
     }
 
-    /// The sensor bus frame from the plant's outputs.
+    /// The sensor bus frame from the plant's outputs: the runner's bus
+    /// (`aocs::closed_loop::bus`), with the earth sensor masked when forced failed.
     pub fn frame(&mut self) -> SensorFrame {
-        let s = self.plant.sense();
+        let outputs = self.plant.sense();
         let truth = self.plant.sensor_truth();
-        let v = |x: Vector3<f64>| aocs::fsw::Vector3::new(x.x, x.y, x.z);
-        let g = &s.rate_gyros[0];
-        let mut frame =
-            SensorFrame { time: self.t, gyro: Reading { valid: g.valid, value: v(g.value) }, ..SensorFrame::default() };
-        let f = &s.fine_sun_sensors[0];
-        if f.valid {
-            // Sensor axes: s ∝ (tan α, tan β, 1); body = sensor_from_bodyᵀ s.
-            let s_s = Vector3::new(f.value.alpha.tan(), f.value.beta.tan(), 1.0).normalize();
-            frame.sun = Reading::valid(v(Vector3::new(-s_s.z, s_s.y, s_s.x)));
+        let mut frame = self.bus.frame(self.t, &outputs, &truth, self.plant.orbit().velocity);
+        if self.earth_failed {
+            frame.earth = Reading::default();
         }
-        let c: Vec<f64> = s.coarse_sun_sensors.iter().map(|r| if r.valid { r.value } else { 0.0 }).collect();
-        let coarse = Vector3::new(c[0] - c[1], c[2] - c[3], c[4] - c[5]);
-        if s.coarse_sun_sensors.iter().any(|r| r.valid) && coarse.norm() > 0.1 {
-            frame.coarse_sun = Reading::valid(v(coarse.normalize()));
-        }
-        let e = &s.earth_sensors[0];
-        if e.valid && !self.earth_failed {
-            // The plant's (φ, θ) of n = (−sin θ, sin φ cos θ, cos φ cos θ) to the FSW's.
-            let (r, p) = (e.value.roll, e.value.pitch);
-            let n = aocs::fsw::Vector3::new(-p.sin(), r.sin() * p.cos(), r.cos() * p.cos());
-            frame.earth = Reading::valid(angles_from_nadir(&n));
-        }
-        let w = &s.tachometers[0];
-        frame.wheel_speed[0] = Reading { valid: w.valid, value: w.value };
-        frame.navigation = Reading::valid(Navigation {
-            position: v(truth.position),
-            velocity: v(self.plant.orbit().velocity),
-            sun_direction: v((truth.sun_position - truth.position).normalize()),
-            magnetic_field: aocs::fsw::Vector3::zeros(),
-        });
         frame
     }
 
@@ -285,14 +269,8 @@ impl GeoSim {
     pub fn step(&mut self, tcs: &[Telecommand]) -> StepOutput {
         let frame = self.frame();
         let out = self.fsw.step(&frame, tcs);
-        let c = &out.commands;
-        let inputs = ActuatorInputs {
-            wheel_torques: vec![c.wheel_torque[0]],
-            thruster_on_times: c.thruster_on_time[..6].to_vec(),
-            torquer_dipoles: vec![],
-            engine_on: c.engine_on,
-        };
-        self.plant.step(self.dt, &inputs);
+        self.bus.inputs(&out.commands, 0.0, self.dt, &mut self.inputs);
+        self.plant.step(self.dt, &self.inputs);
         self.t += self.dt;
         self.last = Some(out);
         out
