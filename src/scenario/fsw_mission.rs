@@ -13,6 +13,7 @@ use aocs_fsw::capacity::MAX_THRUSTERS;
 use aocs_fsw::fsw::{
     EngineConfig, MomentumWheelConfig, PrecessionSetup, SpinConfig, ThrustersConfig, impulse_bit_modulator,
 };
+use aocs_fsw::laws::AxisGains;
 use aocs_fsw::momentum::{ThrusterDumpingConfig, UnloadTriggerConfig};
 use aocs_fsw::spin::anc::{AncAxes, AncConfig};
 use aocs_fsw::spin::despin::DespinConfig;
@@ -137,7 +138,8 @@ fn momentum_bias(axis: &Vector3, nominal: f64) -> Result<f64, Failure> {
     Ok(h)
 }
 
-/// `[fsw.momentum_wheel]`: the wheel, the pitch loop, WHECON designed from its
+/// `[fsw.momentum_wheel]`: the wheel, the pitch loop (Eq. 8.8.10 gains by Eq. 7.6.7's
+/// [`AxisGains::design`] with I_y), WHECON designed from its
 /// specification for the bias and the orbit rate, the dumping and the modulators.
 ///
 /// # Errors
@@ -179,7 +181,8 @@ pub fn momentum_wheel(s: &ScenarioFile, period: f64) -> Result<Option<MomentumWh
         )
     })?;
     let (p, d) = (&m.pitch, &m.dumping);
-    let wn = p.natural_frequency_rad_s;
+    let pitch = AxisGains::design(j[1][1], p.natural_frequency_rad_s, p.damping)
+        .map_err(|e| (base.key("pitch"), format!("{} {}", e.parameter, e.problem.describe())))?;
     let u_max = axis_torque(s)?;
     Ok(Some(MomentumWheelConfig {
         index: m.wheel,
@@ -188,11 +191,7 @@ pub fn momentum_wheel(s: &ScenarioFile, period: f64) -> Result<Option<MomentumWh
         max_torque: wheel.max_torque_nm,
         nominal_momentum: m.nominal_momentum_nms,
         run_up_torque: m.run_up_torque_nm,
-        pitch: PitchConfig {
-            proportional: j[1][1] * wn * wn,
-            derivative: 2.0 * p.damping * wn * j[1][1],
-            filter_corner: p.filter_corner_rad_s,
-        },
+        pitch: PitchConfig { proportional: pitch.k, derivative: pitch.kd, filter_corner: p.filter_corner_rad_s },
         whecon: WheconConfig { gains, filter_corner: w.filter_corner_rad_s },
         dumping: ThrusterDumpingConfig {
             axis,
