@@ -3,14 +3,16 @@
 //! Sensor mounting: the gyro, star tracker, earth sensor and magnetometer are aligned
 //! with the body axes; the fine sun sensor looks along its configured boresight; the
 //! coarse sun sensors are six cosine detectors on the faces ±X, ±Y, ±Z (the usual
-//! 4π-steradian set, Sidi App. B.3). A residual dipole is one more rod, always on
+//! 4π-steradian set, Sidi App. B.3). The gyro and the earth sensor sample at the FSW
+//! rate. A residual dipole is one more rod, always on
 //! at its magnitude, after the scenario's torquers.
 
 use aocs_plant::PlantConfig;
 use aocs_plant::dynamics::{RigidBodyConfig, WheelConfig, from_scalar_last};
+use aocs_plant::environment::EngineConfig;
 use aocs_plant::environment::{Surface, TiltedDipoleConfig};
 use aocs_plant::orbit::{CentralBody, CowellConfig, Elements, Perturbations};
-use aocs_plant::plant::{MagneticFieldModel, ThrusterConfig, TorquerConfig};
+use aocs_plant::plant::{MagneticFieldModel, PlantEngineConfig, ThrusterConfig, TorquerConfig};
 use aocs_plant::sensors::{
     ChannelConfig, CoarseSunSensorConfig, EarthSensorConfig, FineSunSensorConfig, MagnetometerConfig, RateGyroConfig,
     StarTrackerConfig, WheelTachometerConfig,
@@ -18,7 +20,7 @@ use aocs_plant::sensors::{
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
 use crate::scenario::edge::{Sensors, Spacecraft};
-use crate::scenario::si::{arcsec, deg, rpm};
+use crate::scenario::si::{STANDARD_GRAVITY_M_S2, arcsec, deg, rpm};
 use crate::scenario::{Scenario, edge};
 
 /// Seconds per day, for the epoch [s/day].
@@ -121,7 +123,12 @@ fn sensors(x: &Sensors, fsw_period: f64, wheels: usize) -> aocs_plant::plant::Se
     }
     if let Some(es) = &x.earth_sensor {
         let axis = ChannelConfig { noise: deg(es.noise_deg), ..ChannelConfig::IDEAL };
-        suite.earth_sensors.push(EarthSensorConfig { roll: axis, pitch: axis, ..EarthSensorConfig::default() });
+        suite.earth_sensors.push(EarthSensorConfig {
+            roll: axis,
+            pitch: axis,
+            period: fsw_period,
+            ..EarthSensorConfig::default()
+        });
     }
     if let Some(m) = &x.magnetometer {
         let axis = ChannelConfig { noise: m.noise_nt * 1e-9, range: 65e-6, ..ChannelConfig::IDEAL };
@@ -130,6 +137,22 @@ fn sensors(x: &Sensors, fsw_period: f64, wheels: usize) -> aocs_plant::plant::Se
     suite.tachometers =
         (0..wheels).map(|wheel| WheelTachometerConfig { wheel, ..WheelTachometerConfig::default() }).collect();
     suite
+}
+
+/// The apogee engine: thrust along its nominal direction turned by the misalignment,
+/// applied at `position_m` (a misaligned thrust line gives the disturbance torque the
+/// apogee-boost mode must hold against, Sidi §1.2.1).
+fn engine(e: &edge::Engine) -> PlantEngineConfig {
+    PlantEngineConfig {
+        engine: EngineConfig {
+            thrust: e.thrust_n,
+            application_point_body: v3(e.position_m),
+            nominal_direction_body: v3(e.direction).normalize(),
+            misalignment_angle: deg(e.misalignment_deg),
+            misalignment_azimuth: deg(e.misalignment_azimuth_deg),
+        },
+        isp: e.isp_s,
+    }
 }
 
 /// The residual dipole as a rod along it, or `None` when off or zero [A·m²].
@@ -192,6 +215,8 @@ pub fn plant_config(s: &Scenario, seed: u64) -> Result<PlantConfig, String> {
         .map(|t| TorquerConfig { axis_body: v3(t.axis).normalize(), max_dipole: t.max_dipole_am2 })
         .chain(residual_rod(s))
         .collect();
+    config.engine = sc.engine.as_ref().map(engine);
+    config.standard_gravity = STANDARD_GRAVITY_M_S2;
     config.sensors = sensors(&sc.sensors, fsw_period, sc.wheels.len());
     config.seed = seed;
     Ok(config)
