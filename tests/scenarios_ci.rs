@@ -62,3 +62,25 @@ fn same_scenario_and_seed_give_identical_summaries() {
     assert_eq!(ma.messages, mb.messages);
     std::fs::remove_dir_all(&tmp).ok();
 }
+
+#[test]
+fn wheel_failure_is_isolated_by_the_flight_software_during_the_slew() {
+    // Wheel 1 fails at 230 s, 30 s into a slew that takes 133 s at the scenario's limits
+    // (90 deg / 0.8 deg/s + 0.8 / 0.075 s, plus the 10 s guard hold): the wheel check must
+    // isolate it before the slew would have ended, and the slew still ends in fine pointing.
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/wheel_failure.toml");
+    let out = std::env::temp_dir().join(format!("aocs-wheel-failure-{}", std::process::id()));
+    assert_eq!(run_ci(&file, &out).0, Some(0));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    std::fs::remove_dir_all(&out).ok();
+    let faults = summary["faults"].as_array().unwrap();
+    let detected = faults
+        .iter()
+        .find(|f| f["name"] == "wheel_failure" && f["origin"] == "fsw")
+        .expect("the flight software never flagged the wheel");
+    let t = detected["time_s"].as_f64().unwrap();
+    println!("wheel failure injected at 230 s, isolated at {t} s");
+    assert!(t > 230.0 && t < 200.0 + 133.0, "isolated at {t} s");
+    assert_eq!(summary["final_mode"], "fine_pointing");
+}

@@ -48,6 +48,9 @@ pub struct Fsw {
     /// The spin-stabilised modes (absent: none).
     #[serde(default)]
     pub spin: Option<Spin>,
+    /// Fault detection (each detector off unless its key is given).
+    #[serde(default)]
+    pub fdir: Fdir,
     /// The mission sequence: the rules of every mode used (`safe` is added, terminal,
     /// when not listed).
     #[serde(default)]
@@ -70,6 +73,7 @@ impl Default for Fsw {
             apogee_boost: None,
             momentum_wheel: None,
             spin: None,
+            fdir: Fdir::default(),
             modes: Vec::new(),
         }
     }
@@ -316,3 +320,49 @@ pub struct Transition {
     #[serde(default)]
     pub wheel_fraction: Option<f64>,
 }
+
+/// `[fsw.fdir]`: fault detection, isolation and recovery. A detector is on when its
+/// threshold (or allowed gap) is given.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Fdir {
+    /// Gyro against star-tracker rate: threshold [deg/s].
+    pub gyro_check_deg_s: Option<f64>,
+    /// Its residual filter time constant [s].
+    pub gyro_check_time_constant_s: f64,
+    /// Its persistence [s].
+    pub gyro_check_persistence_s: f64,
+    /// Commanded wheel torque against the measured speed change: threshold [N·m].
+    pub wheel_check_nm: Option<f64>,
+    /// Its residual filter time constant [s].
+    pub wheel_check_time_constant_s: f64,
+    /// Its persistence [s].
+    pub wheel_check_persistence_s: f64,
+    /// Longest gap without a valid gyro reading [s].
+    pub gyro_dropout_s: Option<f64>,
+    /// Longest gap without a valid star-tracker reading [s].
+    pub star_tracker_dropout_s: Option<f64>,
+    /// Longest gap without a valid sun reading outside predicted eclipses [s].
+    pub sun_dropout_s: Option<f64>,
+    /// Longest gap without a valid earth-sensor reading [s].
+    pub earth_dropout_s: Option<f64>,
+    /// Longest gap without a valid magnetometer reading [s].
+    pub magnetometer_dropout_s: Option<f64>,
+    /// Time a valid star tracker may be rejected before the estimator restarts from it [s].
+    pub reacquire_after_s: Option<f64>,
+}
+
+defaults!(Fdir {
+    gyro_check_deg_s: None,
+    gyro_check_time_constant_s: 1.0,
+    gyro_check_persistence_s: 5.0,
+    wheel_check_nm: None,
+    wheel_check_time_constant_s: 0.5,
+    wheel_check_persistence_s: 1.0,
+    gyro_dropout_s: None,
+    star_tracker_dropout_s: None,
+    sun_dropout_s: None,
+    earth_dropout_s: None,
+    magnetometer_dropout_s: None,
+    reacquire_after_s: None,
+});

@@ -9,7 +9,7 @@ use aocs_fsw::fsw::{
     EstimatorConfig, Fsw, FswConfig, InputLimits, PointingConfig, RateDampingConfig, SlewLimits, SunPointingConfig,
     UnloadingConfig, WheelsConfig,
 };
-use aocs_fsw::modes::fdir::FdirConfig;
+use aocs_fsw::modes::fdir::{DropoutConfig, FdirConfig, MonitorConfig};
 use aocs_fsw::modes::{
     Fault, FaultFlags, Guard, ModeId, ModeRules, Sensor, SensorStatus, SequenceConfig, Timeout, Transition,
 };
@@ -213,6 +213,26 @@ fn fitted(s: &ScenarioFile) -> SensorStatus {
     }
 }
 
+/// The fault detectors of `[fsw.fdir]`, SI.
+fn fdir(f: &edge_fsw::Fdir) -> FdirConfig {
+    let monitor =
+        |threshold: f64, time_constant: f64, persistence: f64| MonitorConfig { threshold, time_constant, persistence };
+    FdirConfig {
+        gyro_check: f
+            .gyro_check_deg_s
+            .map(|t| monitor(deg(t), f.gyro_check_time_constant_s, f.gyro_check_persistence_s)),
+        wheel_check: f.wheel_check_nm.map(|t| monitor(t, f.wheel_check_time_constant_s, f.wheel_check_persistence_s)),
+        dropout: DropoutConfig {
+            gyro: f.gyro_dropout_s,
+            star_tracker: f.star_tracker_dropout_s,
+            sun: f.sun_dropout_s,
+            earth: f.earth_dropout_s,
+            magnetometer: f.magnetometer_dropout_s,
+        },
+        reacquire_after: f.reacquire_after_s,
+    }
+}
+
 /// The flight software's configuration for scenario `s`.
 ///
 /// # Errors
@@ -290,7 +310,7 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
         engine: fsw_mission::engine(s)?,
         momentum_wheel: fsw_mission::momentum_wheel(s, period)?,
         spin: fsw_mission::spin(s, period)?,
-        fdir: FdirConfig::default(),
+        fdir: fdir(&f.fdir),
     };
     if config.unloading.is_some() && (config.wheels.is_none() || config.max_dipole.is_none()) {
         return Err((at("fsw.unloading"), "needs three or more spacecraft.wheels and spacecraft.torquers".to_owned()));
