@@ -212,3 +212,80 @@ fn bad_steps_are_rejected_and_bad_configs_name_the_parameter() {
     let e = Plant::try_new(config).unwrap_err();
     assert_eq!((e.parameter, e.index), ("axis_body", Some(0)));
 }
+
+/// A plant with one sensor of every kind (default models) and a spinning wheel for the
+/// tachometer, slowly rotating so that the direction sensors see changing inputs.
+fn with_every_sensor(seed: u64) -> Plant {
+    use aocs_plant::sensors::{
+        CoarseSunSensorConfig, EarthSensorConfig, FineSunSensorConfig, MagnetometerConfig, RateIntegratingGyroConfig,
+        StarTrackerConfig, WheelTachometerConfig,
+    };
+    let wheel =
+        WheelConfig { axis_body: Vector3::z(), spin_inertia: 0.05, initial_speed: 100.0, max_motor_torque: None };
+    let body = RigidBodyConfig {
+        inertia: inertia(),
+        wheels: vec![wheel],
+        initial_rate: Vector3::new(0.001, 0.002, -0.003),
+        ..Default::default()
+    };
+    let mut config = PlantConfig::new(body, leo());
+    config.environment.magnetic_field = MagneticFieldModel::TiltedDipole(TiltedDipoleConfig::default());
+    let s = &mut config.sensors;
+    s.rate_gyros = vec![RateGyroConfig::default()];
+    s.rate_integrating_gyros = vec![RateIntegratingGyroConfig::default()];
+    s.coarse_sun_sensors = [Vector3::x(), -Vector3::x(), Vector3::y(), -Vector3::y(), Vector3::z(), -Vector3::z()]
+        .into_iter()
+        .map(|normal| CoarseSunSensorConfig { normal, ..Default::default() })
+        .collect();
+    // Boresights on the sun and on nadir at the start (body = inertial there).
+    let toward = |d: Vector3<f64>| nalgebra::Rotation3::rotation_between(&d, &Vector3::z()).unwrap();
+    let sun = aocs_plant::ephemeris::sun_direction(0.0);
+    s.fine_sun_sensors = vec![FineSunSensorConfig { sensor_from_body: toward(sun), ..Default::default() }];
+    s.earth_sensors =
+        vec![EarthSensorConfig { sensor_from_body: toward(-Vector3::x()), period: 0.1, ..Default::default() }];
+    s.star_trackers = vec![StarTrackerConfig::default()];
+    s.magnetometers = vec![MagnetometerConfig::default()];
+    let mut tachometer = WheelTachometerConfig::default();
+    tachometer.channel.noise = 0.01;
+    tachometer.channel.lsb = 0.0;
+    s.tachometers = vec![tachometer];
+    config.seed = seed;
+    Plant::try_new(config).unwrap()
+}
+
+#[test]
+fn every_sensor_is_bit_reproducible_for_a_seed_and_differs_for_another() {
+    let run = |seed| {
+        let mut plant = with_every_sensor(seed);
+        (0..600)
+            .map(|_| {
+                plant.step(0.05, &ActuatorInputs::default());
+                plant.sense()
+            })
+            .collect::<Vec<_>>()
+    };
+    let (a, b, c) = (run(11), run(11), run(12));
+    assert_eq!(a, b, "the same seed must give the same samples, bit for bit");
+    // Every sensor kind that produced a valid sample has noise that depends on the seed.
+    type Kind = fn(&aocs_plant::SensorOutputs) -> (bool, String);
+    let kinds: [(&str, Kind); 8] = [
+        ("rate gyro", |o| (o.rate_gyros[0].valid, format!("{:?}", o.rate_gyros[0].value))),
+        ("rate-integrating gyro", |o| {
+            (o.rate_integrating_gyros[0].valid, format!("{:?}", o.rate_integrating_gyros[0].value))
+        }),
+        ("coarse sun", |o| (o.coarse_sun_sensors.iter().any(|r| r.valid), format!("{:?}", o.coarse_sun_sensors))),
+        ("fine sun", |o| (o.fine_sun_sensors[0].valid, format!("{:?}", o.fine_sun_sensors[0].value))),
+        ("earth", |o| (o.earth_sensors[0].valid, format!("{:?}", o.earth_sensors[0].value))),
+        ("star tracker", |o| (o.star_trackers[0].valid, format!("{:?}", o.star_trackers[0].value))),
+        ("magnetometer", |o| (o.magnetometers[0].valid, format!("{:?}", o.magnetometers[0].value))),
+        ("tachometer", |o| (o.tachometers[0].valid, format!("{:?}", o.tachometers[0].value))),
+    ];
+    for (name, kind) in kinds {
+        let valid = a.iter().filter(|o| kind(o).0).count();
+        let differs = a.iter().zip(&c).any(|(x, y)| kind(x).0 && kind(x).1 != kind(y).1);
+        println!("{name}: {valid} valid samples, seed-dependent: {differs}");
+        if valid > 0 {
+            assert!(differs, "{name} does not depend on the seed");
+        }
+    }
+}
