@@ -4,9 +4,11 @@ bandwidth override, the GIL released during a run, and bad scenarios raising
 aocs.ScenarioError with the CLI's message."""
 
 import json
+import math
 import pathlib
 import subprocess
 import threading
+import tomllib
 
 import numpy as np
 import pytest
@@ -16,6 +18,7 @@ from cli import ROOT, aocs_binary
 from quaternions import axis_angle, product
 
 SCENARIOS = sorted((ROOT / "configs").glob("*.toml"))
+LEO = ROOT / "configs" / "leo_rw_slew.toml"
 SEED = 7
 
 
@@ -30,20 +33,24 @@ def ci_pair(request, tmp_path_factory):
     scenario = request.param
     out = tmp_path_factory.mktemp(scenario.stem)
     cli = cli_run(scenario, out, "--ci", "--seed", str(SEED))
-    return aocs.run(str(scenario), ci=True, seed=SEED), out, cli
+    return aocs.run(str(scenario), ci=True, seed=SEED), out, cli, tomllib.loads(scenario.read_text())
 
 
 def test_ci_variant_arrays_have_the_documented_shapes_and_dtypes(ci_pair):
-    run, _, _ = ci_pair
+    run, _, _, toml = ci_pair
     n = run.t.shape[0]
     summary = run.summary
-    # One sample per log period over the CI duration.
-    assert n == round(summary["planned_duration_s"] * 1.0) and n > 0
+    # One sample every log period's worth of dynamics steps, from step 0, over the CI
+    # duration.
+    dt, log_rate = toml["sim"].get("dt_s", 0.01), toml["sim"].get("log_rate_hz", 1.0)
+    steps, divider = round(summary["planned_duration_s"] / dt), round(1.0 / (log_rate * dt))
+    assert n == math.ceil(steps / divider) and n > 0
     for name, cols in [("quaternion", 4), ("body_rate", 3), ("attitude_error_deg", 3)]:
         a = getattr(run, name)
         assert a.shape == (n, cols) and a.dtype == np.float64, name
     assert run.t.dtype == np.float64 and np.all(np.diff(run.t) > 0)
-    assert run.wheel_speed_rpm.shape == (n, 4) and run.wheel_speed_rpm.dtype == np.float64
+    wheels = len(toml["spacecraft"].get("wheels", []))
+    assert run.wheel_speed_rpm.shape == (n, wheels) and run.wheel_speed_rpm.dtype == np.float64
     assert run.thruster_on_time.shape[0] == n and run.thruster_on_time.dtype == np.float64
     assert np.allclose(np.linalg.norm(run.quaternion, axis=1), 1.0, atol=1e-9)
     assert len(run.mode) == n and all(isinstance(m, str) for m in run.mode)
@@ -53,14 +60,14 @@ def test_ci_variant_arrays_have_the_documented_shapes_and_dtypes(ci_pair):
 
 
 def test_summary_equals_the_cli_summary_for_the_same_seed(ci_pair):
-    run, out, cli = ci_pair
+    run, out, cli, _ = ci_pair
     assert cli.returncode == run.exit_code == 0, cli.stderr
     assert run.summary == json.loads((out / "summary.json").read_text())
     assert run.summary["seed"] == SEED
 
 
 def test_read_mcap_of_the_cli_file_equals_the_run_arrays(ci_pair):
-    run, out, _ = ci_pair
+    run, out, _, _ = ci_pair
     back = aocs.read_mcap(out / "run.mcap")
     for name in ["t", "quaternion", "body_rate", "attitude_error_deg", "wheel_speed_rpm", "thruster_on_time"]:
         assert np.array_equal(getattr(back, name), getattr(run, name)), name
@@ -70,7 +77,7 @@ def test_read_mcap_of_the_cli_file_equals_the_run_arrays(ci_pair):
 
 def test_mcap_argument_keeps_the_log(tmp_path):
     path = tmp_path / "kept.mcap"
-    run = aocs.run(SCENARIOS[0], ci=True, duration=50.0, mcap=path)
+    run = aocs.run(LEO, ci=True, duration=50.0, mcap=path)
     back = aocs.read_mcap(path)
     assert np.array_equal(back.quaternion, run.quaternion) and back.summary is None
     assert run.summary["planned_duration_s"] == 50.0 and run.t.shape == (50,)
@@ -158,7 +165,7 @@ def test_doubling_wn_at_fixed_zeta_halves_the_settling_time():
 
 
 def test_run_releases_the_gil():
-    scenario = aocs.load_scenario(SCENARIOS[0])
+    scenario = aocs.load_scenario(LEO)
     count, done, result = [0], threading.Event(), {}
 
     def worker():
@@ -187,13 +194,13 @@ def test_malformed_toml_raises_the_cli_message(tmp_path):
 
 
 def test_invalid_value_names_file_line_col_and_key():
-    text = SCENARIOS[0].read_text().replace("damping = 0.9", "damping = -0.9", 1)
+    text = LEO.read_text().replace("damping = 0.9", "damping = -0.9", 1)
     with pytest.raises(aocs.ScenarioError, match=r"<string>:\d+:\d+: fsw.pointing.damping must be > 0"):
         aocs.load_scenario(text)
 
 
 def test_override_errors():
-    s = aocs.load_scenario(SCENARIOS[0])
+    s = aocs.load_scenario(LEO)
     with pytest.raises(aocs.ScenarioError, match="fsw.pointing.bandwidth is not a scenario key"):
         s.with_overrides({"fsw.pointing.bandwidth": 1.0})
     with pytest.raises(aocs.ScenarioError, match="must be > 0"):
@@ -212,11 +219,11 @@ def test_override_errors():
 
 def test_run_argument_errors(tmp_path):
     no_ci = tmp_path / "no_ci.toml"
-    no_ci.write_text(SCENARIOS[0].read_text().split("\n[ci]")[0])
+    no_ci.write_text(LEO.read_text().split("\n[ci]")[0])
     with pytest.raises(aocs.ScenarioError, match=r"--ci needs a \[ci\] table"):
         aocs.run(no_ci, ci=True)
     with pytest.raises(ValueError, match="duration"):
-        aocs.run(SCENARIOS[0], duration=-1.0)
+        aocs.run(LEO, duration=-1.0)
     with pytest.raises(aocs.ScenarioError, match="cannot read"):
         aocs.run(tmp_path / "missing.toml")
     with pytest.raises(TypeError):
