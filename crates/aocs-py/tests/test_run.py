@@ -8,7 +8,11 @@ import math
 import pathlib
 import subprocess
 import threading
-import tomllib
+
+try:
+    import tomllib
+except ModuleNotFoundError:  # Python < 3.11
+    import tomli as tomllib
 
 import numpy as np
 import pytest
