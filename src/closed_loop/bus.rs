@@ -5,7 +5,7 @@
 
 use aocs_fsw::attitude::Quaternion;
 use aocs_fsw::estimation::angles_from_nadir;
-use aocs_fsw::fsw::{Commands, EarthAngles, Navigation, Reading, SensorFrame};
+use aocs_fsw::fsw::{Commands, EarthAngles, Navigation, Reading, SensorFrame, ThrusterBranch};
 use aocs_plant::dynamics::to_scalar_last;
 use aocs_plant::sensors::{Reading as PlantReading, SensorTruth};
 use aocs_plant::{ActuatorInputs, PlantConfig, SensorOutputs};
@@ -26,6 +26,8 @@ pub struct Bus {
     residual: Option<f64>,
     wheels: usize,
     thrusters: usize,
+    /// The latch valve (thruster branch) feeding each thruster.
+    thruster_branches: Vec<ThrusterBranch>,
 }
 
 impl Bus {
@@ -48,6 +50,25 @@ impl Bus {
             residual,
             wheels: config.body.wheels.len(),
             thrusters: config.thrusters.len(),
+            thruster_branches: vec![ThrusterBranch::Primary; config.thrusters.len()],
+        }
+    }
+
+    /// The bus with thruster `i` fed by the latch valve of `branches[i]`.
+    #[must_use]
+    pub fn with_thruster_branches(mut self, branches: Vec<ThrusterBranch>) -> Self {
+        self.thruster_branches = branches;
+        self
+    }
+
+    /// The latch valves (Sidi App. C.2, Fig. C.2.3): only the branch the FSW selects is
+    /// fed, so a thruster of the other branch gives nothing, even one whose valve is
+    /// stuck open. Applied after the actuator faults.
+    pub fn latch_valves(&self, commands: &Commands, inputs: &mut ActuatorInputs) {
+        for (on, branch) in inputs.thruster_on_times.iter_mut().zip(&self.thruster_branches) {
+            if *branch != commands.thruster_branch {
+                *on = 0.0;
+            }
         }
     }
 

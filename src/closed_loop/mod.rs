@@ -24,6 +24,7 @@ use aocs_plant::{ActuatorInputs, Plant};
 use crate::record::Sample;
 use crate::run::{Outputs, RunError, Simulation};
 use crate::scenario::Scenario;
+use crate::scenario::edge::ThrusterBranch;
 use crate::scenario::fsw_config::fsw_config;
 use crate::scenario::si::{Overrides, Rates, TimedCommand, TimedFault};
 use bus::Bus;
@@ -67,7 +68,8 @@ impl ClosedLoop {
         let truth = crate::monte_carlo::truth(scenario);
         let config = plant_setup::plant_config(&truth, scenario.seed(overrides))?;
         let residual = plant_setup::residual_rod(&truth).map(|r| r.max_dipole);
-        let bus = Bus::new(&config, scenario.edge.spacecraft.torquers.len(), residual);
+        let branches = scenario.edge.spacecraft.thrusters.iter().map(|t| fsw_branch(t.branch)).collect();
+        let bus = Bus::new(&config, scenario.edge.spacecraft.torquers.len(), residual).with_thruster_branches(branches);
         let wheel_inertia = config.body.wheels.iter().map(|w| w.spin_inertia).collect();
         let thrusters = config.thrusters.iter().map(|t| (t.force, t.isp)).collect();
         let inputs = ActuatorInputs::zeros(config.body.wheels.len(), config.thrusters.len(), config.torquers.len());
@@ -107,6 +109,12 @@ impl ClosedLoop {
     /// The output of the FSW cycle in progress.
     pub fn last_output(&self) -> &StepOutput {
         &self.last
+    }
+
+    /// The plant's inputs of the last dynamics step, as delivered (faults and latch
+    /// valves applied).
+    pub fn plant_inputs(&self) -> &ActuatorInputs {
+        &self.inputs
     }
 
     /// The telecommands due at `t` [s], in time order.
@@ -170,6 +178,14 @@ impl ClosedLoop {
     }
 }
 
+/// The flight software's name for a scenario thruster branch.
+fn fsw_branch(b: ThrusterBranch) -> aocs_fsw::fsw::ThrusterBranch {
+    match b {
+        ThrusterBranch::Primary => aocs_fsw::fsw::ThrusterBranch::Primary,
+        ThrusterBranch::Redundant => aocs_fsw::fsw::ThrusterBranch::Redundant,
+    }
+}
+
 impl Simulation for ClosedLoop {
     fn step(&mut self, step: u64, rates: &Rates, out: &mut Outputs<'_>) -> Result<(), RunError> {
         #[allow(clippy::cast_precision_loss)]
@@ -179,6 +195,7 @@ impl Simulation for ClosedLoop {
         }
         self.bus.inputs(&self.last.commands, t - self.cycle_start, rates.dt, &mut self.inputs);
         faults::corrupt_inputs(&self.faults, t, rates.dt, &mut self.inputs);
+        self.bus.latch_valves(&self.last.commands, &mut self.inputs);
         for (i, (on, (force, isp))) in self.inputs.thruster_on_times.iter().zip(&self.thrusters).enumerate() {
             out.record.thruster_firing(i, *on, *force, *isp);
         }

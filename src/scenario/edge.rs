@@ -167,6 +167,21 @@ pub struct Thruster {
     /// Specific impulse [s].
     #[serde(default = "default_isp_s")]
     pub isp_s: f64,
+    /// The set whose latch valve feeds it (Sidi §1.2.1, App. C.2); the primary set's
+    /// thrusters are listed before the redundant set's.
+    #[serde(default)]
+    pub branch: ThrusterBranch,
+}
+
+/// `spacecraft.thrusters[].branch`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ThrusterBranch {
+    /// Set A, flown from start-up.
+    #[default]
+    Primary,
+    /// Set B, flown once the flight software isolates set A.
+    Redundant,
 }
 
 fn default_isp_s() -> f64 {

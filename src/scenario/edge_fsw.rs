@@ -338,6 +338,12 @@ pub struct Fdir {
     pub wheel_check_time_constant_s: f64,
     /// Its persistence [s].
     pub wheel_check_persistence_s: f64,
+    /// Commanded thruster torque against the measured body acceleration: threshold [N·m].
+    pub thruster_check_nm: Option<f64>,
+    /// Its residual filter time constant [s].
+    pub thruster_check_time_constant_s: f64,
+    /// Its persistence [s].
+    pub thruster_check_persistence_s: f64,
     /// Longest gap without a valid gyro reading [s].
     pub gyro_dropout_s: Option<f64>,
     /// Longest gap without a valid star-tracker reading [s].
@@ -359,6 +365,9 @@ defaults!(Fdir {
     wheel_check_nm: None,
     wheel_check_time_constant_s: 0.5,
     wheel_check_persistence_s: 1.0,
+    thruster_check_nm: None,
+    thruster_check_time_constant_s: 0.5,
+    thruster_check_persistence_s: 1.0,
     gyro_dropout_s: None,
     star_tracker_dropout_s: None,
     sun_dropout_s: None,

@@ -222,6 +222,9 @@ fn fdir(f: &edge_fsw::Fdir) -> FdirConfig {
             .gyro_check_deg_s
             .map(|t| monitor(deg(t), f.gyro_check_time_constant_s, f.gyro_check_persistence_s)),
         wheel_check: f.wheel_check_nm.map(|t| monitor(t, f.wheel_check_time_constant_s, f.wheel_check_persistence_s)),
+        thruster_check: f
+            .thruster_check_nm
+            .map(|t| monitor(t, f.thruster_check_time_constant_s, f.thruster_check_persistence_s)),
         dropout: DropoutConfig {
             gyro: f.gyro_dropout_s,
             star_tracker: f.star_tracker_dropout_s,

@@ -20,7 +20,7 @@ use aocs_fsw::spin::despin::DespinConfig;
 use aocs_fsw::spin::precession::{MAX_JETS, PairCycle, PrecessionConfig, Scheme};
 
 use super::consistency::{Failure, arguments};
-use super::edge::ScenarioFile;
+use super::edge::{ScenarioFile, ThrusterBranch};
 use super::edge_mission::{self as em, SchemeKind};
 use super::path::KeyPath;
 use super::si::{STANDARD_GRAVITY_M_S2, deg, mean_motion, rpm};
@@ -65,20 +65,40 @@ fn axis_torque(s: &ScenarioFile) -> Result<[f64; 3], Failure> {
     }
 }
 
-/// `[fsw.thrusters]`: the set (Sidi §9.2) and its PWPF (§9.3.2), or `None`.
+/// `[fsw.thrusters]`: the set (Sidi §9.2) and its PWPF (§9.3.2), or `None`; the
+/// thrusters of `branch = "redundant"` (listed after the primary ones) form the
+/// redundant set (§1.2.1).
 ///
 /// # Errors
-/// Fewer than two thrusters, or a set without torque about an axis.
+/// Fewer than two thrusters in a set, a set without torque about an axis, or a primary
+/// thruster listed after a redundant one.
 pub fn thrusters(s: &ScenarioFile, period: f64) -> Result<Option<ThrustersConfig>, Failure> {
     let Some(f) = &s.fsw.thrusters else { return Ok(None) };
     let fitted = fsw_thrusters(s);
-    if fitted.len() < 2 {
-        return Err((at("fsw.thrusters"), "needs two or more spacecraft.thrusters".to_owned()));
+    let primary = s.spacecraft.thrusters.iter().take_while(|t| t.branch == ThrusterBranch::Primary).count();
+    if let Some(i) = s.spacecraft.thrusters.iter().skip(primary).position(|t| t.branch == ThrusterBranch::Primary) {
+        return Err((
+            at("spacecraft.thrusters").index(primary + i).key("branch"),
+            "is \"primary\" after a \"redundant\" thruster: list the primary set first".to_owned(),
+        ));
+    }
+    let (a, b) = fitted.split_at(primary);
+    if a.len() < 2 {
+        return Err((at("fsw.thrusters"), "needs two or more primary spacecraft.thrusters".to_owned()));
+    }
+    if b.len() == 1 {
+        return Err((
+            at("spacecraft.thrusters").index(primary).key("branch"),
+            "a redundant set needs two or more thrusters".to_owned(),
+        ));
     }
     let u_max = axis_torque(s)?;
-    let mut set = [Thruster::default(); MAX_THRUSTERS];
-    set.iter_mut().zip(&fitted).for_each(|(o, t)| *o = *t);
     let min_on_time = s.spacecraft.thrusters.iter().map(|t| t.min_on_time_s).fold(0.0, f64::max);
+    let set = |branch: &[Thruster]| {
+        let mut thrusters = [Thruster::default(); MAX_THRUSTERS];
+        thrusters.iter_mut().zip(branch).for_each(|(o, t)| *o = *t);
+        ThrusterSetConfig { count: branch.len(), thrusters, sample_time: period, min_on_time }
+    };
     let pwpf = f.pwpf.as_ref().map(|p| {
         u_max.map(|u| PwpfConfig {
             gain: p.gain,
@@ -93,10 +113,7 @@ pub fn thrusters(s: &ScenarioFile, period: f64) -> Result<Option<ThrustersConfig
     {
         return Err((at("fsw.thrusters.pwpf.u_off_nm"), format!("must be below u_on_nm = {}", p.u_on_nm)));
     }
-    Ok(Some(ThrustersConfig {
-        set: ThrusterSetConfig { count: fitted.len(), thrusters: set, sample_time: period, min_on_time },
-        pwpf,
-    }))
+    Ok(Some(ThrustersConfig { set: set(a), pwpf, redundant: (!b.is_empty()).then(|| set(b)) }))
 }
 
 /// `[fsw.apogee_boost]` with `[spacecraft.engine]`: the burn model of the flight software.

@@ -6,7 +6,9 @@
 
 use aocs_fsw::attitude::Quaternion;
 use aocs_fsw::capacity::MAX_WHEELS;
-use aocs_fsw::fsw::{Commands, Fsw as RustFsw, FswConfig, StepOutput as RustStepOutput, Telecommand, Telemetry};
+use aocs_fsw::fsw::{
+    Commands, Fsw as RustFsw, FswConfig, StepOutput as RustStepOutput, Telecommand, Telemetry, ThrusterBranch,
+};
 use aocs_fsw::modes::Fault;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -35,7 +37,8 @@ pub struct Fsw {
 pub struct StepOutput {
     /// Actuator commands: ``wheel_torque`` [N m] per configured wheel (the wheel momentum
     /// rate), ``thruster_on_time`` [s] per thruster slot, ``dipole`` [A m^2] body axes,
-    /// ``engine_on``.
+    /// ``engine_on``, ``thruster_branch`` (``"primary"`` or ``"redundant"``: the
+    /// branch whose latch valve is open).
     #[pyo3(get)]
     commands: Py<PyDict>,
     /// Telemetry: ``time`` [s], ``mode`` (snake_case), ``time_in_mode`` [s], the estimate
@@ -81,6 +84,11 @@ fn commands_dict<'py>(py: Python<'py>, c: &Commands, wheels: usize) -> PyResult<
     d.set_item("thruster_on_time", np1(py, &c.thruster_on_time))?;
     d.set_item("dipole", np3(py, &c.dipole))?;
     d.set_item("engine_on", c.engine_on)?;
+    let branch = match c.thruster_branch {
+        ThrusterBranch::Primary => "primary",
+        ThrusterBranch::Redundant => "redundant",
+    };
+    d.set_item("thruster_branch", branch)?;
     Ok(d)
 }
 

@@ -43,6 +43,7 @@ def test_example_starts_in_rate_damping_and_outputs_have_the_documented_shapes()
     c, t = out.commands, out.telemetry
     assert c["wheel_torque"].shape == (4,) and c["wheel_torque"].dtype == np.float64
     assert c["dipole"].shape == (3,) and c["thruster_on_time"].shape == (16,)
+    assert c["thruster_branch"] == "primary"
     assert t["attitude"].shape == (4,) and t["wheel_momentum"].shape == (4,)
     assert t["mode"] in MODES and t["law"]["status"] in {"nominal", "saturated", "held_non_finite"}
     # Rate damping opposes the rate: the body torque about X is negative for w_x > 0.
@@ -80,7 +81,8 @@ def test_non_finite_sensor_values_raise_a_fault_flag_not_an_exception():
     fsw.step(frame(0.0))
     out = fsw.step(frame(0.1, w=(math.nan, 0.0, 0.0)))
     assert "non_finite_input" in out.telemetry["faults"] or "gyro_invalid" in out.telemetry["faults"]
-    assert all(np.all(np.isfinite(v)) for v in out.commands.values())
+    numeric = [v for k, v in out.commands.items() if k != "thruster_branch"]
+    assert all(np.all(np.isfinite(v)) for v in numeric)
 
 
 def second_order_settling(wn, zeta, band=0.02):

@@ -16,4 +16,32 @@ pub struct Commands {
     pub dipole: Vector3,
     /// Apogee boost motor on.
     pub engine_on: bool,
+    /// The thruster branch whose latch valve is open (Sidi App. C.2, Fig. C.2.3); the
+    /// other branch's valve is closed, so none of its thrusters fires whatever its
+    /// valves do.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub thruster_branch: ThrusterBranch,
+}
+
+/// One of the two independent thruster sets (Sidi §1.2.1: two sets of eight 10 N
+/// thrusters, one redundant).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+pub enum ThrusterBranch {
+    /// Set A, flown from start-up.
+    #[default]
+    Primary,
+    /// Set B, flown once set A is isolated.
+    Redundant,
+}
+
+impl ThrusterBranch {
+    /// 0 for the primary branch, 1 for the redundant one.
+    pub const fn index(self) -> u8 {
+        match self {
+            Self::Primary => 0,
+            Self::Redundant => 1,
+        }
+    }
 }

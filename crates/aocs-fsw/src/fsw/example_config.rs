@@ -105,6 +105,7 @@ impl FswConfig {
             fdir: FdirConfig {
                 gyro_check: Some(MonitorConfig { threshold: 0.05 * DEG, time_constant: 1.0, persistence: 5.0 }),
                 wheel_check: Some(MonitorConfig { threshold: 0.02, time_constant: 0.5, persistence: 1.0 }),
+                thruster_check: None,
                 dropout: DropoutConfig {
                     gyro: Some(1.0),
                     star_tracker: Some(60.0),

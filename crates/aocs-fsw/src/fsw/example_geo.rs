@@ -144,6 +144,7 @@ impl FswConfig {
                 min_on_time: 0.002,
             },
             pwpf: Some([pwpf; 3]),
+            redundant: None,
         });
         config.engine = Some(EngineConfig {
             thrust: 420.0,
@@ -191,6 +192,7 @@ impl FswConfig {
                 min_on_time: 0.01,
             },
             pwpf: None,
+            redundant: None,
         });
         config.engine = None;
         config.momentum_wheel = None;

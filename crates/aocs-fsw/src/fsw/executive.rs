@@ -193,7 +193,13 @@ impl Fsw {
         let (speeds, wheel_fault) = wheel_speeds(&checked, |i| i < count || momentum_wheel == Some(i));
         let mut faults = self.mask_faults(checked.faults);
         faults.set(Fault::WheelInvalid, wheel_fault);
-        let recovery = Recovery { estimator: &mut self.estimator, actuators: &mut self.actuators };
+        let h_wheels = self.actuators.wheel_body_momentum(&speeds) + self.momentum_wheel_body(&speeds);
+        let recovery = Recovery {
+            estimator: &mut self.estimator,
+            actuators: &mut self.actuators,
+            thrusters: self.thrusters.as_mut(),
+            wheel_momentum: h_wheels,
+        };
         let detected =
             self.fault_response.step(&self.config, &checked, updates, recovery, now, self.faults, &mut events);
         faults.0 |= detected.0;
@@ -203,7 +209,6 @@ impl Fsw {
         if self.entered != Some(before) {
             self.enter(before, &checked);
         }
-        let h_wheels = self.actuators.wheel_body_momentum(&speeds) + self.momentum_wheel_body(&speeds);
         let mut control = self.control(before, &checked, checked.dt, &h_wheels);
         let inputs = self.guard_inputs(now, &control, &checked, faults, &speeds);
         let mode = self.manager.step(&inputs, &mut events);
@@ -213,7 +218,7 @@ impl Fsw {
         }
         let field = checked.frame.magnetometer.valid.then_some(&checked.frame.magnetometer.value);
         let commands = self.command(mode, &control, &speeds, field);
-        self.fault_response.commanded(&commands.wheel_torque);
+        self.fault_response.commanded(&commands.wheel_torque, self.thruster_only_torque(&control, &commands));
         if let (Some(b), true) = (self.burn.as_mut(), commands.engine_on) {
             b.fire(self.config.period);
         }
@@ -250,8 +255,9 @@ impl Fsw {
         speeds: &[f64; MAX_WHEELS],
         field: Option<&Vector3>,
     ) -> Commands {
+        let thruster_branch = self.thrusters.as_ref().map(ThrusterChain::branch).unwrap_or_default();
         if mode == ModeId::Standby {
-            return Commands::default();
+            return Commands { thruster_branch, ..Commands::default() };
         }
         let wheel_request = if control.route == Route::Wheels { control.torque } else { Vector3::zeros() };
         let mut out = self.actuators.command(&wheel_request, &control.dipole, speeds, field);
@@ -271,7 +277,20 @@ impl Fsw {
             *slot = if t.is_finite() { t.clamp(-w.max_torque, w.max_torque) } else { 0.0 };
         }
         out.engine_on = control.engine_on;
+        out.thruster_branch = thruster_branch;
         out
+    }
+
+    /// The mean torque [N·m] of this cycle's thruster on-times when the thruster chain
+    /// alone torques the body (no wheel torque, no engine, no explicit jets): what the
+    /// thruster check compares with the next cycle's measured acceleration.
+    fn thruster_only_torque(&self, control: &Control, commands: &Commands) -> Option<Vector3> {
+        let chain = self.thrusters.as_ref()?;
+        let alone = matches!(control.route, Route::Thrusters(_))
+            && control.jets.is_none()
+            && !commands.engine_on
+            && commands.wheel_torque.iter().all(|t| *t == 0.0);
+        alone.then(|| chain.realised_torque(&commands.thruster_on_time))
     }
 
     /// Momentum-wheel momentum in body axes [N·m·s] (zero without one).

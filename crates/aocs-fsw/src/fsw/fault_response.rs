@@ -2,13 +2,16 @@
 //! actuators: each cycle they run on the checked frame, raise their faults with a
 //! [`Detection`] event, and apply the recovery: bias re-estimation and re-initialisation
 //! of the estimator, wheel isolation with re-distribution over the remaining wheels
-//! (Sidi §7.3.4).
+//! (Sidi §7.3.4), and the switch to the redundant thruster branch (§1.2.1).
 
-use super::{Actuators, AttitudeDetermination, CheckedFrame, FswConfig, UpdatesUsed};
+use super::{Actuators, AttitudeDetermination, CheckedFrame, FswConfig, ThrusterChain, UpdatesUsed};
 use crate::Vector3;
 use crate::capacity::MAX_WHEELS;
 use crate::events::{Event, EventKind, EventList};
-use crate::modes::fdir::{Detection, DropoutMonitor, GyroCheck, Reacquisition, WheelCheck, WheelSample, in_eclipse};
+use crate::modes::fdir::{
+    Detection, DropoutMonitor, GyroCheck, Reacquisition, ThrusterCheck, ThrusterSample, WheelCheck, WheelSample,
+    in_eclipse,
+};
 use crate::modes::{Fault, FaultFlags};
 
 /// State of every detector and the wheel commands of the last cycle.
@@ -20,6 +23,11 @@ pub struct FaultResponse {
     reacquisition: Reacquisition,
     isolated: [bool; MAX_WHEELS],
     last_wheel_torque: [f64; MAX_WHEELS],
+    thrusters: ThrusterCheck,
+    /// Mean thruster torque of the last cycle [N·m], when it was flown on thrusters alone.
+    last_thruster_torque: Option<Vector3>,
+    /// A thruster branch failed its check (branch index).
+    thruster_branch_failed: [bool; 2],
 }
 
 /// What the recovery actions act on.
@@ -28,6 +36,10 @@ pub struct Recovery<'a> {
     pub estimator: &'a mut AttitudeDetermination,
     /// The actuator chain.
     pub actuators: &'a mut Actuators,
+    /// The thruster chain, if thrusters are fitted.
+    pub thrusters: Option<&'a mut ThrusterChain>,
+    /// Wheel momentum in body axes from the measured speeds [N·m·s].
+    pub wheel_momentum: Vector3,
 }
 
 impl FaultResponse {
@@ -94,12 +106,35 @@ impl FaultResponse {
             }
         }
         faults.set(Fault::WheelFailure, self.isolated.iter().any(|&x| x));
+        if let (Some(cfg), Some(chain)) = (config.fdir.thruster_check, recovery.thrusters) {
+            let sample = ThrusterSample {
+                rate: f.gyro.valid.then_some(f.gyro.value),
+                commanded: self.last_thruster_torque,
+                inertia: config.inertia,
+                wheel_momentum: recovery.wheel_momentum,
+            };
+            if let Some(residual) = self.thrusters.step(&cfg, &sample, checked.dt, now) {
+                let branch = chain.branch().index();
+                if let Some(slot) = self.thruster_branch_failed.get_mut(usize::from(branch)) {
+                    *slot = true;
+                }
+                chain.switch_to_redundant();
+                events.push(Event {
+                    time: now,
+                    kind: EventKind::FaultDetected(detection(Fault::ThrusterFailure, branch, residual, cfg.threshold)),
+                });
+            }
+        }
+        faults.set(Fault::ThrusterFailure, self.thruster_branch_failed.iter().any(|&x| x));
         faults
     }
 
-    /// The wheel torques commanded this cycle [N·m], checked against the speeds of the next.
-    pub fn commanded(&mut self, wheel_torque: &[f64; MAX_WHEELS]) {
+    /// The wheel torques [N·m] and the mean thruster torque [N·m] commanded this cycle
+    /// (`None` unless flown on the thrusters alone), checked against the measurements
+    /// of the next.
+    pub fn commanded(&mut self, wheel_torque: &[f64; MAX_WHEELS], thruster_torque: Option<Vector3>) {
         self.last_wheel_torque = *wheel_torque;
+        self.last_thruster_torque = thruster_torque;
     }
 
     /// The ground declared wheel `index` healthy (or failed): it is no longer isolated.

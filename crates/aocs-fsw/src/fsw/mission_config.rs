@@ -24,12 +24,26 @@ pub struct ThrustersConfig {
     /// `u_max` the axis torque of the set; `None` sends the torque command straight to
     /// the on-time selection (§9.2.2, a pulse-width modulation per sample).
     pub pwpf: Option<[PwpfConfig; 3]>,
+    /// The redundant branch (Sidi §1.2.1), flown once the primary one is isolated; its
+    /// on-times follow the primary set's in [`Commands::thruster_on_time`](super::Commands).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub redundant: Option<ThrusterSetConfig>,
 }
 
 impl ThrustersConfig {
     fn validate(&self, period: f64) -> Result<(), ConfigError> {
-        if (self.set.sample_time - period).abs() > 1e-9 * period {
-            return Err(ConfigError::new("thrusters.set.sample_time", Problem::Inconsistent));
+        for (name, set) in [
+            ("thrusters.set.sample_time", Some(&self.set)),
+            ("thrusters.redundant.sample_time", self.redundant.as_ref()),
+        ] {
+            if let Some(s) = set
+                && (s.sample_time - period).abs() > 1e-9 * period
+            {
+                return Err(ConfigError::new(name, Problem::Inconsistent));
+            }
+        }
+        if self.set.count + self.redundant.map_or(0, |r| r.count) > MAX_THRUSTERS {
+            return Err(ConfigError::new("thrusters.redundant.count", Problem::TooMany));
         }
         Ok(())
     }

@@ -23,7 +23,7 @@ pub use actuators::Actuators;
 pub use attitude_determination::{AttitudeDetermination, UpdatesUsed};
 pub use bias_modes::{BiasCommand, BiasLoops};
 pub use burn::{BurnMonitor, BurnStatus};
-pub use commands::Commands;
+pub use commands::{Commands, ThrusterBranch};
 pub use config::{
     EngineConfig, EstimatorConfig, FswConfig, MomentumWheelConfig, PointingConfig, PrecessionSetup, RateDampingConfig,
     SlewLimits, SpinConfig, SunPointingConfig, ThrustersConfig, UnloadingConfig, WheelsConfig,

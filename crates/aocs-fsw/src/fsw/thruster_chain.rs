@@ -6,8 +6,12 @@
 //! `u_max t_on / T`; the selection turns the three axis torques into the on-times of the
 //! set. With `u_max` equal to the axis torque of a firing pair, the thruster fires for
 //! the modulator's time.
+//!
+//! With a redundant branch configured (Sidi §1.2.1), the chain flies one branch at a
+//! time: the primary set's on-times occupy the first slots of the command, the
+//! redundant set's the slots after them.
 
-use super::ThrustersConfig;
+use super::{ThrusterBranch, ThrustersConfig};
 use crate::Vector3;
 use crate::actuation::{Pwpf, PwpfConfig, ThrusterSelection};
 use crate::capacity::MAX_THRUSTERS;
@@ -55,6 +59,8 @@ impl AxisModulators {
 #[derive(Debug, Clone)]
 pub struct ThrusterChain {
     selection: ThrusterSelection,
+    redundant: Option<ThrusterSelection>,
+    branch: ThrusterBranch,
     attitude: Option<AxisModulators>,
     bias: Option<AxisModulators>,
 }
@@ -67,6 +73,8 @@ impl ThrusterChain {
     pub fn try_new(config: &ThrustersConfig, bias: Option<&[PwpfConfig; 3]>) -> Result<Self, ConfigError> {
         Ok(Self {
             selection: ThrusterSelection::try_new(config.set)?,
+            redundant: config.redundant.map(ThrusterSelection::try_new).transpose()?,
+            branch: ThrusterBranch::Primary,
             attitude: config.pwpf.as_ref().map(AxisModulators::try_new).transpose()?,
             bias: bias.map(AxisModulators::try_new).transpose()?,
         })
@@ -91,12 +99,47 @@ impl ThrusterChain {
             Some(m) => m.step(torque, dt),
             None => *torque,
         };
-        self.selection.step(&request).on_time
+        let (selection, offset) = self.active();
+        let branch = selection.step(&request).on_time;
+        let mut out = [0.0; MAX_THRUSTERS];
+        for (o, t) in out.iter_mut().skip(offset).zip(branch) {
+            *o = t;
+        }
+        out
     }
 
-    /// Mean torque [N·m] of the on-times `on_time` [s] over one sample.
+    /// Mean torque [N·m] of the active branch's on-times in `on_time` [s] over one sample.
     pub fn realised_torque(&self, on_time: &[f64; MAX_THRUSTERS]) -> Vector3 {
-        self.selection.realised_torque(on_time)
+        let (selection, offset) = self.active();
+        let mut branch = [0.0; MAX_THRUSTERS];
+        for (b, t) in branch.iter_mut().zip(on_time.iter().skip(offset)) {
+            *b = *t;
+        }
+        selection.realised_torque(&branch)
+    }
+
+    /// The branch flown.
+    pub const fn branch(&self) -> ThrusterBranch {
+        self.branch
+    }
+
+    /// Isolates the primary branch and flies the redundant one, with its modulators at
+    /// rest; `false` (nothing changes) without a redundant branch or when it already flies.
+    pub fn switch_to_redundant(&mut self) -> bool {
+        if self.redundant.is_none() || self.branch == ThrusterBranch::Redundant {
+            return false;
+        }
+        self.branch = ThrusterBranch::Redundant;
+        self.reset();
+        true
+    }
+
+    /// The selection of the branch flown and the index of its first on-time slot.
+    fn active(&self) -> (&ThrusterSelection, usize) {
+        match (&self.redundant, self.branch) {
+            (Some(r), ThrusterBranch::Redundant) => (r, self.selection.config().count),
+            _ => (&self.selection, 0),
+        }
     }
 }
 
@@ -118,7 +161,8 @@ mod tests {
         for (slot, (position, direction)) in thrusters.iter_mut().zip(arms) {
             *slot = Thruster { position, direction, force: 10.0 };
         }
-        ThrustersConfig { set: ThrusterSetConfig { count: 6, thrusters, sample_time: 0.1, min_on_time: 0.002 }, pwpf }
+        let set = ThrusterSetConfig { count: 6, thrusters, sample_time: 0.1, min_on_time: 0.002 };
+        ThrustersConfig { set, pwpf, redundant: Some(set) }
     }
 
     #[test]
@@ -127,6 +171,21 @@ mod tests {
         let torque = Vector3::new(1.0, -2.0, 0.5);
         let on = chain.on_times(&torque, Modulation::Attitude, 0.1);
         assert!((chain.realised_torque(&on) - torque).amax() < 1e-12);
+    }
+
+    #[test]
+    fn the_redundant_branch_fires_from_the_slots_after_the_primary_set() {
+        let mut chain = ThrusterChain::try_new(&config(None), None).unwrap();
+        let torque = Vector3::new(1.0, -2.0, 0.5);
+        let primary = chain.on_times(&torque, Modulation::Direct, 0.1);
+        assert!(chain.switch_to_redundant() && !chain.switch_to_redundant());
+        assert_eq!(chain.branch(), ThrusterBranch::Redundant);
+        let redundant = chain.on_times(&torque, Modulation::Direct, 0.1);
+        assert!(redundant.iter().take(6).all(|t| *t == 0.0));
+        assert_eq!(redundant.get(6..12), primary.get(..6));
+        assert!((chain.realised_torque(&redundant) - torque).amax() < 1e-12);
+        // The primary slots no longer count as delivered torque.
+        assert!(chain.realised_torque(&primary).amax() < 1e-12);
     }
 
     #[test]

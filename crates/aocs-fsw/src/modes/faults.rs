@@ -48,11 +48,14 @@ pub enum Fault {
     WheelFailure = 19,
     /// The estimator rejected a valid star tracker for too long and was re-initialised.
     StarTrackerRejected = 20,
+    /// The thrusters' torque disagreed with the measured body acceleration (a thruster
+    /// stuck on or off): the branch was isolated and the redundant one selected.
+    ThrusterFailure = 21,
 }
 
 impl Fault {
     /// All faults in bit order.
-    pub const ALL: [Fault; 21] = [
+    pub const ALL: [Fault; 22] = [
         Self::NonFiniteInput,
         Self::TimeNotAdvancing,
         Self::GyroInvalid,
@@ -74,6 +77,7 @@ impl Fault {
         Self::MagnetometerDropout,
         Self::WheelFailure,
         Self::StarTrackerRejected,
+        Self::ThrusterFailure,
     ];
 
     /// The snake_case identifier used in events and summaries.
@@ -100,6 +104,7 @@ impl Fault {
             Self::MagnetometerDropout => "magnetometer_dropout",
             Self::WheelFailure => "wheel_failure",
             Self::StarTrackerRejected => "star_tracker_rejected",
+            Self::ThrusterFailure => "thruster_failure",
         }
     }
 

@@ -333,6 +333,7 @@ class Commands(TypedDict):
     thruster_on_time: Array
     dipole: Array
     engine_on: bool
+    thruster_branch: str
 
 class Telemetry(TypedDict):
     time: float
