@@ -14,20 +14,14 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests may panic
 
-use std::fs::File;
-use std::path::Path;
+mod closed_loop_support;
 
-use aocs::closed_loop::ClosedLoop;
 use aocs::fsw::events::EventKind;
 use aocs::fsw::fsw::ThrusterBranch;
 use aocs::fsw::modes::fdir::Detection;
 use aocs::fsw::modes::{Fault, ModeId};
-use aocs::record::Record;
-use aocs::run::{Outputs, Simulation};
+use aocs::scenario::Scenario;
 use aocs::scenario::edge::{CommandKind, FaultEntry, FaultKind, TimelineEntry};
-use aocs::scenario::{self, Scenario, si::Overrides};
-use aocs::telemetry::sink::LogFile;
-use aocs::telemetry::{McapLog, RunInfo};
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 /// Time of the fault [s] (the shipped scenario's).
@@ -62,8 +56,7 @@ struct Outcome {
 }
 
 fn load() -> Scenario {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/thruster_failure.toml");
-    scenario::load(&path).unwrap()
+    closed_loop_support::shipped("thruster_failure")
 }
 
 fn monitor(s: &Scenario) -> (f64, f64, f64) {
@@ -80,20 +73,10 @@ fn bound(s: &Scenario, residual: f64) -> f64 {
 
 /// Runs `s` for `duration` s; `stuck` is the faulty thruster's index.
 fn run(s: &Scenario, duration: f64, stuck: usize, resettle: f64) -> Outcome {
-    let overrides = Overrides { duration: Some(duration), ..Overrides::default() };
-    let rates = s.rates(&overrides);
-    let mut sim = ClosedLoop::try_new(s, &overrides).unwrap();
-    let dir = std::env::temp_dir().join(format!("aocs-thruster-fault-{}-{stuck}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let info = RunInfo { scenario_name: "t", scenario_file: "t", scenario_text: &s.text, seed: 5, ci: false };
-    let mut log = McapLog::create(LogFile::new(File::create(dir.join("run.mcap")).unwrap(), None), &info).unwrap();
-    let mut record = Record::new(0.0, 0.0, 0);
     let mut o = Outcome::default();
-    for step in 0..rates.steps {
-        let t = step as f64 * rates.dt;
-        sim.step(step, &rates, &mut Outputs { log: &mut log, record: &mut record, log_step: false }).unwrap();
+    let sim = closed_loop_support::run(s, duration, &format!("thruster-fault-{stuck}"), |sim, t, cycle| {
         let out = sim.last_output();
-        if step.is_multiple_of(rates.fsw_divider) {
+        if cycle {
             for e in out.telemetry.events.iter() {
                 match e.kind {
                     EventKind::FaultDetected(d) if d.fault == Fault::ThrusterFailure && o.detected.is_none() => {
@@ -115,9 +98,8 @@ fn run(s: &Scenario, duration: f64, stuck: usize, resettle: f64) -> Outcome {
             _ => o.transient = o.transient.max(e),
         }
         o.branch = out.commands.thruster_branch;
-    }
+    });
     o.final_mode = Some(sim.fsw().mode());
-    std::fs::remove_dir_all(&dir).ok();
     o
 }
 

@@ -82,6 +82,12 @@ pub fn fsw_events(output: &StepOutput, out: &mut Outputs<'_>) -> Result<(), RunE
             EventKind::ParametersActivated => {
                 log(out, t, "telecommand", "info", "parameters_activated".to_owned(), String::new())?;
             }
+            EventKind::EclipseEntered => {
+                log(out, t, "eclipse", "info", "entered".to_owned(), "predicted from the orbit".to_owned())?;
+            }
+            EventKind::EclipseExited => {
+                log(out, t, "eclipse", "info", "exited".to_owned(), "predicted from the orbit".to_owned())?;
+            }
         }
     }
     if output.telemetry.events.dropped > 0 {

@@ -111,6 +111,11 @@ impl ClosedLoop {
         &self.last
     }
 
+    /// The sensor frame the FSW cycle in progress read (faults applied).
+    pub fn frame(&self) -> &SensorFrame {
+        &self.frame
+    }
+
     /// The plant's inputs of the last dynamics step, as delivered (faults and latch
     /// valves applied).
     pub fn plant_inputs(&self) -> &ActuatorInputs {

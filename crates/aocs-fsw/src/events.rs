@@ -61,6 +61,12 @@ pub enum EventKind {
     TelecommandRejected(Rejection),
     /// A loaded parameter table became active.
     ParametersActivated,
+    /// The orbit predicts the sun behind the earth from now (cylindrical shadow): the sun
+    /// sensors' silence is not a fault, and the sun modes hold their rate instead of
+    /// searching.
+    EclipseEntered,
+    /// The predicted eclipse ended.
+    EclipseExited,
 }
 
 /// An event with its on-board time.

@@ -203,6 +203,10 @@ impl Fsw {
         let detected =
             self.fault_response.step(&self.config, &checked, updates, recovery, now, self.faults, &mut events);
         faults.0 |= detected.0;
+        // An eclipse is not a sun loss.
+        if self.fault_response.in_eclipse() {
+            faults.set(Fault::SunLost, false);
+        }
         self.record_fault_edges(faults, now, &mut events);
 
         let before = self.manager.mode();
@@ -454,6 +458,11 @@ impl Fsw {
             faults,
             events,
         }
+    }
+
+    /// Whether the orbit predicts an eclipse (the last cycle's navigation data).
+    pub const fn in_eclipse(&self) -> bool {
+        self.fault_response.in_eclipse()
     }
 
     /// The parameters loaded from the ground that are active.

@@ -28,6 +28,8 @@ pub struct FaultResponse {
     last_thruster_torque: Option<Vector3>,
     /// A thruster branch failed its check (branch index).
     thruster_branch_failed: [bool; 2],
+    /// The orbit predicts an eclipse.
+    eclipse: bool,
 }
 
 /// What the recovery actions act on.
@@ -57,6 +59,7 @@ impl FaultResponse {
         previous: FaultFlags,
         events: &mut EventList,
     ) -> FaultFlags {
+        self.track_eclipse(checked, now, events);
         let mut faults = FaultFlags::default();
         let mut raise = |d: Detection, faults: &mut FaultFlags| {
             faults.set(d.fault, true);
@@ -80,8 +83,7 @@ impl FaultResponse {
             recovery.estimator.reinitialise(q, Vector3::zeros());
             raise(detection(Fault::StarTrackerRejected, 0, t, after), &mut faults);
         }
-        let nav = f.navigation;
-        let eclipse = nav.valid && in_eclipse(&nav.value.position, &nav.value.sun_direction);
+        let eclipse = self.eclipse;
         self.dropout.step(&config.fdir.dropout, &config.fitted_sensors, &checked.status(), eclipse, now, |d| {
             raise(detection(d.fault, 0, d.gap, d.allowed), &mut faults);
         });
@@ -135,6 +137,23 @@ impl FaultResponse {
     pub fn commanded(&mut self, wheel_torque: &[f64; MAX_WHEELS], thruster_torque: Option<Vector3>) {
         self.last_wheel_torque = *wheel_torque;
         self.last_thruster_torque = thruster_torque;
+    }
+
+    /// Follows the predicted eclipse, with an event at entry and exit.
+    fn track_eclipse(&mut self, checked: &CheckedFrame, now: f64, events: &mut EventList) {
+        let nav = checked.frame.navigation;
+        let eclipse = nav.valid && in_eclipse(&nav.value.position, &nav.value.sun_direction);
+        if eclipse != self.eclipse {
+            let kind = if eclipse { EventKind::EclipseEntered } else { EventKind::EclipseExited };
+            events.push(Event { time: now, kind });
+            self.eclipse = eclipse;
+        }
+    }
+
+    /// Whether the orbit predicted an eclipse at the last cycle (always `false` without
+    /// valid navigation data).
+    pub const fn in_eclipse(&self) -> bool {
+        self.eclipse
     }
 
     /// The ground declared wheel `index` healthy (or failed): it is no longer isolated.

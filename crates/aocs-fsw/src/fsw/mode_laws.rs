@@ -205,7 +205,7 @@ impl Fsw {
     /// loop with the approach rate limited to the slew rate limit:
     /// `T = K_d ∘ (sat(K/K_d ∘ e) + ω_ref − ω)`, with `ω_ref = roll_rate s` (the roll about
     /// the sun line of `sun_pointing` and of the earth search of gyro calibration), or
-    /// the search rate while the sun is not seen.
+    /// the search rate while the sun is not seen (zero in a predicted eclipse).
     fn sun_vector(&mut self, mode: ModeId, checked: &CheckedFrame) -> Control {
         let f = &checked.frame;
         let sp = self.config.sun_pointing;
@@ -219,6 +219,8 @@ impl Fsw {
                 let roll = if mode == ModeId::SunAcquisition { 0.0 } else { sp.roll_rate };
                 (axis * angle, angle, s * roll)
             }
+            // In a predicted eclipse there is nothing to find: hold the rate at zero.
+            None if self.in_eclipse() => (Vector3::zeros(), core::f64::consts::PI, Vector3::zeros()),
             None => (Vector3::zeros(), core::f64::consts::PI, sp.search_rate),
         };
         let gains = self.law.config().gains;
