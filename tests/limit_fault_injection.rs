@@ -57,6 +57,7 @@ fn bad_point_at(limits: (Option<f64>, Option<f64>)) -> Scenario {
         healthy: None,
         delta_v_m_s: None,
         max_duration_s: None,
+        branch: None,
     }];
     let fine = s.edge.fsw.modes.iter_mut().find(|m| m.mode == "fine_pointing").unwrap();
     (fine.max_attitude_error_deg, fine.max_rate_deg_s) = limits;

@@ -21,7 +21,7 @@ use aocs::fsw::fsw::ThrusterBranch;
 use aocs::fsw::modes::fdir::Detection;
 use aocs::fsw::modes::{Fault, ModeId};
 use aocs::scenario::Scenario;
-use aocs::scenario::edge::{CommandKind, FaultEntry, FaultKind, TimelineEntry};
+use aocs::scenario::edge::{self, CommandKind, FaultEntry, FaultKind, TimelineEntry};
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 /// Time of the fault [s] (the shipped scenario's).
@@ -179,6 +179,7 @@ fn a_thruster_stuck_off_is_isolated_when_it_is_needed_and_the_re_pointing_comple
         healthy: None,
         delta_v_m_s: None,
         max_duration_s: None,
+        branch: None,
     }];
     let p = s.edge.fsw.thrusters.as_ref().unwrap().pwpf.as_ref().unwrap().clone();
     let (k, tau, u_m) = (p.gain, p.time_constant_s, THRUSTER_TORQUE);
@@ -199,4 +200,50 @@ fn a_thruster_stuck_off_is_isolated_when_it_is_needed_and_the_re_pointing_comple
     assert!(delay >= persistence && delay <= limit, "{delay} s");
     assert_eq!(d.unit, 0);
     assert_recovered(&s, &o);
+}
+
+/// Thruster 0 stuck open for 30 s only: isolated as above; once the ground has found the
+/// valve working again it selects the primary branch (`select_thruster_branch`), the
+/// fault clears and the hold continues on branch A without a new detection.
+#[test]
+fn the_ground_restores_the_primary_branch_after_a_transient_fault() {
+    let mut s = load();
+    s.edge.faults[0].duration_s = Some(30.0);
+    let restore_at = 600.0;
+    s.edge.timeline = vec![TimelineEntry {
+        time_s: restore_at,
+        command: CommandKind::SelectThrusterBranch,
+        mode: None,
+        target_euler_deg: None,
+        wheel: None,
+        healthy: None,
+        delta_v_m_s: None,
+        max_duration_s: None,
+        branch: Some(edge::ThrusterBranch::Primary),
+    }];
+    let limit = s.edge.pass.max_pointing_error_deg.unwrap() * DEG;
+    let (mut detections, mut cleared, mut peak, mut primary_on) = (0, None, 0.0f64, 0.0);
+    let sim = closed_loop_support::run(&s, 900.0, "thruster-restore", |sim, t, cycle| {
+        let out = sim.last_output();
+        if cycle {
+            for e in out.telemetry.events.iter() {
+                match e.kind {
+                    EventKind::FaultDetected(_) => detections += 1,
+                    EventKind::FaultCleared(Fault::ThrusterFailure) => cleared = Some(t),
+                    _ => {}
+                }
+            }
+        }
+        if t >= restore_at + RESETTLE {
+            peak = peak.max(sim.truth_error().amax());
+            primary_on += sim.plant_inputs().thruster_on_times.iter().take(6).sum::<f64>();
+        }
+    });
+    println!("restored at {restore_at} s: fault cleared at {cleared:?} s, peak error after {:.4} deg", peak / DEG);
+    assert_eq!(detections, 1, "one detection, at the fault");
+    assert!(cleared.is_some_and(|t| (t - restore_at).abs() < 1e-6), "{cleared:?}");
+    assert_eq!(sim.last_output().commands.thruster_branch, ThrusterBranch::Primary);
+    assert!(primary_on > 0.0, "branch A must fly again");
+    assert!(peak < limit, "{} deg", peak / DEG);
+    assert_eq!(sim.fsw().mode(), ModeId::FinePointing);
 }

@@ -7,7 +7,9 @@ use aocs_fsw::capacity::{MAX_THRUSTERS, MAX_WHEELS};
 use aocs_fsw::modes::ModeId;
 use nalgebra::{Matrix3, SymmetricEigen};
 
-use super::edge::{CommandKind, FaultEntry, FaultKind, ScenarioFile, SensorKind, Sensors, TimelineEntry};
+use super::edge::{
+    CommandKind, FaultEntry, FaultKind, ScenarioFile, SensorKind, Sensors, ThrusterBranch, TimelineEntry,
+};
 use super::path::KeyPath;
 
 /// Mean equatorial radius of the earth, WGS-84 [m].
@@ -232,6 +234,7 @@ fn check_timeline_entry(s: &ScenarioFile, at: &KeyPath, e: &TimelineEntry) -> Re
         CommandKind::PointAt => (&["target_euler_deg"], "point_at"),
         CommandKind::SetWheelHealth => (&["wheel", "healthy"], "set_wheel_health"),
         CommandKind::LoadBurn => (&["delta_v_m_s", "max_duration_s"], "load_burn"),
+        CommandKind::SelectThrusterBranch => (&["branch"], "select_thruster_branch"),
     };
     let given = [
         ("mode", e.mode.is_some()),
@@ -240,6 +243,7 @@ fn check_timeline_entry(s: &ScenarioFile, at: &KeyPath, e: &TimelineEntry) -> Re
         ("healthy", e.healthy.is_some()),
         ("delta_v_m_s", e.delta_v_m_s.is_some()),
         ("max_duration_s", e.max_duration_s.is_some()),
+        ("branch", e.branch.is_some()),
     ];
     arguments(at, &given, needs, &format!("command {name}"))?;
     if e.command == CommandKind::LoadBurn && s.fsw.apogee_boost.is_none() {
@@ -247,6 +251,11 @@ fn check_timeline_entry(s: &ScenarioFile, at: &KeyPath, e: &TimelineEntry) -> Re
     }
     if let Some(mode) = &e.mode {
         check_mode(at.key("mode"), mode)?;
+    }
+    if e.branch == Some(ThrusterBranch::Redundant)
+        && !s.spacecraft.thrusters.iter().any(|t| t.branch == ThrusterBranch::Redundant)
+    {
+        return Err((at.key("branch"), "no spacecraft.thrusters have branch = \"redundant\"".to_owned()));
     }
     if let Some(w) = e.wheel
         && w >= s.spacecraft.wheels.len()

@@ -410,6 +410,9 @@ pub struct TimelineEntry {
     /// Longest duration of the next apogee burn (`load_burn`) [s].
     #[serde(default)]
     pub max_duration_s: Option<f64>,
+    /// Thruster branch to fly (`select_thruster_branch`).
+    #[serde(default)]
+    pub branch: Option<ThrusterBranch>,
 }
 
 /// Telecommands a timeline can send (the flight software's `Telecommand`s).
@@ -426,6 +429,8 @@ pub enum CommandKind {
     /// Load the next apogee burn, active at once (needs `delta_v_m_s` and
     /// `max_duration_s`).
     LoadBurn,
+    /// Fly a thruster branch, declared usable (needs `branch`).
+    SelectThrusterBranch,
 }
 
 /// `[[faults]]`: one fault injected into the plant at a time.

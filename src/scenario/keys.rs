@@ -808,7 +808,7 @@ pub const KEYS: &[KeyInfo] = &[
     key("timeline[].time_s", "float", "s", Required, NonNegative, "when the command is sent; within sim.duration_s"),
     key(
         "timeline[].command",
-        "one of set_mode | point_at | set_wheel_health | load_burn",
+        "one of set_mode | point_at | set_wheel_health | load_burn | select_thruster_branch",
         "-",
         Required,
         Any,
@@ -825,6 +825,14 @@ pub const KEYS: &[KeyInfo] = &[
     ),
     key("timeline[].wheel", "integer", "-", Absent, NonNegative, "wheel index from 0 (set_wheel_health)"),
     key("timeline[].healthy", "bool", "-", Absent, Any, "whether the wheel may be used (set_wheel_health)"),
+    key(
+        "timeline[].branch",
+        "string",
+        "-",
+        Absent,
+        Any,
+        "\"primary\" or \"redundant\": thruster branch to fly (select_thruster_branch)",
+    ),
     key("timeline[].delta_v_m_s", "float", "m/s", Absent, Positive, "velocity increment of the next burn (load_burn)"),
     key("timeline[].max_duration_s", "float", "s", Absent, Positive, "longest duration of the next burn (load_burn)"),
     tables("faults", "faults injected into the plant at times"),

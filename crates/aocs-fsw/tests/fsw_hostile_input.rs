@@ -16,6 +16,7 @@ use aocs_fsw::attitude::{Quaternion, propagate};
 use aocs_fsw::capacity::MAX_WHEELS;
 use aocs_fsw::fsw::{
     EarthAngles, Fsw, FswConfig, Navigation, ParameterTable, Reading, SensorFrame, StepOutput, Telecommand,
+    ThrusterBranch,
 };
 use aocs_fsw::modes::{Fault, ModeId};
 use proptest::collection::vec;
@@ -133,6 +134,8 @@ fn telecommand() -> impl Strategy<Value = Telecommand> {
         1 => quaternion().prop_map(Telecommand::PointAt),
         2 => (prop_oneof![4 => 0u8..6, 1 => any::<u8>()], any::<bool>())
             .prop_map(|(wheel, healthy)| Telecommand::SetWheelHealth { wheel, healthy }),
+        1 => prop::sample::select(vec![ThrusterBranch::Primary, ThrusterBranch::Redundant])
+            .prop_map(Telecommand::SelectThrusterBranch),
         1 => (hostile(-10.0..100.0), table)
             .prop_map(|(activate_at, table)| Telecommand::LoadParameters { activate_at, table }),
     ]

@@ -139,6 +139,7 @@ fn telecommands_are_validated_and_reported() {
         Telecommand::GoToMode(ModeId::Normal),
         Telecommand::PointAt(Quaternion::new(f64::NAN, 0.0, 0.0, 1.0)),
         Telecommand::SetWheelHealth { wheel: 9, healthy: false },
+        Telecommand::SelectThrusterBranch(aocs_fsw::fsw::ThrusterBranch::Primary),
         Telecommand::LoadParameters {
             activate_at: 1.0,
             table: ParameterTable::PointingBandwidth { natural_frequency: -1.0, damping: 0.7 },
@@ -158,6 +159,7 @@ fn telecommands_are_validated_and_reported() {
         rejections,
         vec![
             Rejection::ModeNotInSequence,
+            Rejection::InvalidArgument,
             Rejection::InvalidArgument,
             Rejection::InvalidArgument,
             Rejection::InvalidTable

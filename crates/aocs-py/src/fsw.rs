@@ -61,7 +61,8 @@ impl StepOutput {
 fn telecommand(item: &Bound<'_, PyAny>) -> PyResult<Telecommand> {
     let d = item.cast::<PyDict>().map_err(|_| {
         PyTypeError::new_err(
-            "a telecommand is a dict with one key: go_to_mode, point_at, set_wheel_health or load_parameters",
+            "a telecommand is a dict with one key: go_to_mode, point_at, set_wheel_health, select_thruster_branch or \
+             load_parameters",
         )
     })?;
     if d.len() != 1 {
@@ -165,7 +166,8 @@ impl Fsw {
     /// ``earth``, ``magnetometer``, ``wheel_speed``, ``navigation``; absent or ``None`` =
     /// no valid reading). ``telecommands`` is a sequence of one-key dicts such as
     /// ``{"go_to_mode": "slew"}``, ``{"point_at": [q1, q2, q3, q4]}``,
-    /// ``{"set_wheel_health": {"wheel": 0, "healthy": False}}``.
+    /// ``{"set_wheel_health": {"wheel": 0, "healthy": False}}``,
+    /// ``{"select_thruster_branch": "redundant"}``.
     #[pyo3(signature = (sensors, telecommands = None))]
     fn step(&mut self, sensors: &Bound<'_, PyAny>, telecommands: Option<&Bound<'_, PyAny>>) -> PyResult<StepOutput> {
         let py = sensors.py();

@@ -74,6 +74,9 @@ def test_telecommands_change_mode_and_are_rejected_with_events():
     assert np.allclose(out.telemetry["target"], axis_angle([0, 0, 1], 0.1))
     out = fsw.step(frame(0.3), [{"set_wheel_health": {"wheel": 9, "healthy": False}}])
     assert {"telecommand_rejected": "invalid_argument"} in kinds(out)
+    # The example spacecraft has no thrusters: no branch to select.
+    out = fsw.step(frame(0.4), [{"select_thruster_branch": "redundant"}])
+    assert {"telecommand_rejected": "invalid_argument"} in kinds(out)
 
 
 def test_non_finite_sensor_values_raise_a_fault_flag_not_an_exception():

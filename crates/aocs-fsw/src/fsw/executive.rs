@@ -363,6 +363,14 @@ impl Fsw {
                 self.fault_response.wheel_declared(usize::from(wheel));
                 Ok(())
             }
+            Telecommand::SelectThrusterBranch(branch) => {
+                let chain = self.thrusters.as_mut().ok_or(Rejection::InvalidArgument)?;
+                if !chain.select(branch) {
+                    return Err(Rejection::InvalidArgument);
+                }
+                self.fault_response.thruster_branch_declared(branch);
+                Ok(())
+            }
             Telecommand::LoadParameters { activate_at, table } => {
                 if !activate_at.is_finite() {
                     return Err(Rejection::InvalidArgument);

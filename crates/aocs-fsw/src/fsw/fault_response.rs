@@ -4,7 +4,7 @@
 //! of the estimator, wheel isolation with re-distribution over the remaining wheels
 //! (Sidi §7.3.4), and the switch to the redundant thruster branch (§1.2.1).
 
-use super::{Actuators, AttitudeDetermination, CheckedFrame, FswConfig, ThrusterChain, UpdatesUsed};
+use super::{Actuators, AttitudeDetermination, CheckedFrame, FswConfig, ThrusterBranch, ThrusterChain, UpdatesUsed};
 use crate::Vector3;
 use crate::capacity::MAX_WHEELS;
 use crate::events::{Event, EventKind, EventList};
@@ -120,7 +120,7 @@ impl FaultResponse {
                 if let Some(slot) = self.thruster_branch_failed.get_mut(usize::from(branch)) {
                     *slot = true;
                 }
-                chain.switch_to_redundant();
+                chain.select(ThrusterBranch::Redundant);
                 events.push(Event {
                     time: now,
                     kind: EventKind::FaultDetected(detection(Fault::ThrusterFailure, branch, residual, cfg.threshold)),
@@ -147,6 +147,13 @@ impl FaultResponse {
             let kind = if eclipse { EventKind::EclipseEntered } else { EventKind::EclipseExited };
             events.push(Event { time: now, kind });
             self.eclipse = eclipse;
+        }
+    }
+
+    /// The ground declared thruster branch `branch` usable: it is no longer isolated.
+    pub fn thruster_branch_declared(&mut self, branch: ThrusterBranch) {
+        if let Some(slot) = self.thruster_branch_failed.get_mut(usize::from(branch.index())) {
+            *slot = false;
         }
     }
 

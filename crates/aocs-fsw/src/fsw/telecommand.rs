@@ -1,5 +1,6 @@
 //! Ground telecommands the flight software accepts.
 
+use super::ThrusterBranch;
 use crate::Vector3;
 use crate::attitude::Quaternion;
 use crate::modes::ModeId;
@@ -48,6 +49,10 @@ pub enum Telecommand {
         /// Whether the wheel may be used.
         healthy: bool,
     },
+    /// Fly the thruster branch (open its latch valve, close the other's), declared usable
+    /// by the ground: its isolation is lifted (Sidi §1.2.1). Rejected without thrusters
+    /// or when the branch is not configured.
+    SelectThrusterBranch(ThrusterBranch),
     /// Load a parameter table, validated now and activated at `activate_at` [s].
     LoadParameters {
         /// On-board activation time [s].

@@ -123,14 +123,16 @@ impl ThrusterChain {
         self.branch
     }
 
-    /// Isolates the primary branch and flies the redundant one, with its modulators at
-    /// rest; `false` (nothing changes) without a redundant branch or when it already flies.
-    pub fn switch_to_redundant(&mut self) -> bool {
-        if self.redundant.is_none() || self.branch == ThrusterBranch::Redundant {
+    /// Flies `branch`, with the modulators at rest when it changes; `false` (nothing
+    /// changes) for a redundant branch that is not configured.
+    pub fn select(&mut self, branch: ThrusterBranch) -> bool {
+        if branch == ThrusterBranch::Redundant && self.redundant.is_none() {
             return false;
         }
-        self.branch = ThrusterBranch::Redundant;
-        self.reset();
+        if branch != self.branch {
+            self.branch = branch;
+            self.reset();
+        }
         true
     }
 
@@ -178,7 +180,7 @@ mod tests {
         let mut chain = ThrusterChain::try_new(&config(None), None).unwrap();
         let torque = Vector3::new(1.0, -2.0, 0.5);
         let primary = chain.on_times(&torque, Modulation::Direct, 0.1);
-        assert!(chain.switch_to_redundant() && !chain.switch_to_redundant());
+        assert!(chain.select(ThrusterBranch::Redundant) && chain.select(ThrusterBranch::Redundant));
         assert_eq!(chain.branch(), ThrusterBranch::Redundant);
         let redundant = chain.on_times(&torque, Modulation::Direct, 0.1);
         assert!(redundant.iter().take(6).all(|t| *t == 0.0));
