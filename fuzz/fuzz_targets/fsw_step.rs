@@ -1,5 +1,6 @@
 //! Arbitrary bytes as a sequence of sensor frames and telecommands through `Fsw::step`
-//! of one of the three example missions: every output finite and within its limits,
+//! of one of the three example missions (the GEO one also with a redundant thruster
+//! branch and the thruster check on): every output finite and within its limits,
 //! never a panic. Bytes are read as little-endian f64 values and flag bytes in field
 //! order; running out of bytes ends the case.
 #![no_main]
@@ -8,8 +9,10 @@ use aocs_fsw::Vector3;
 use aocs_fsw::attitude::Quaternion;
 use aocs_fsw::fsw::{
     EarthAngles, Fsw, FswConfig, Navigation, ParameterTable, Reading, SensorFrame, StepOutput, Telecommand,
+    ThrusterBranch,
 };
 use aocs_fsw::modes::ModeId;
+use aocs_fsw::modes::fdir::MonitorConfig;
 use libfuzzer_sys::fuzz_target;
 
 struct Input<'a>(&'a [u8]);
@@ -57,7 +60,7 @@ impl Input<'_> {
         Some(f)
     }
     fn telecommand(&mut self) -> Option<Telecommand> {
-        Some(match self.byte()? % 5 {
+        Some(match self.byte()? % 6 {
             0 => Telecommand::GoToMode(ModeId::from_index(self.byte()? % ModeId::COUNT as u8)?),
             1 => Telecommand::PointAt(Quaternion::new(self.f64()?, self.f64()?, self.f64()?, self.f64()?)),
             2 => Telecommand::SetWheelHealth { wheel: self.byte()?, healthy: self.byte()? & 1 == 1 },
@@ -65,7 +68,15 @@ impl Input<'_> {
                 activate_at: self.f64()?,
                 table: ParameterTable::PointingBandwidth { natural_frequency: self.f64()?, damping: self.f64()? },
             },
-            _ => Telecommand::LoadParameters { activate_at: self.f64()?, table: ParameterTable::SunSensorBias(self.vector()?) },
+            4 => Telecommand::SelectThrusterBranch(if self.byte()? & 1 == 1 {
+                ThrusterBranch::Redundant
+            } else {
+                ThrusterBranch::Primary
+            }),
+            _ => Telecommand::LoadParameters {
+                activate_at: self.f64()?,
+                table: ParameterTable::SunSensorBias(self.vector()?),
+            },
         })
     }
 }
@@ -86,12 +97,22 @@ fn check(out: &StepOutput, c: &FswConfig) {
     assert!(tm.rate.iter().chain(&tm.torque_command).chain(&tm.attitude_error).all(|x| x.is_finite()));
 }
 
+/// `c` with a second thruster branch like its first and the thruster check on.
+fn redundant_thrusters(mut c: FswConfig) -> FswConfig {
+    if let Some(t) = c.thrusters.as_mut() {
+        t.redundant = Some(t.set);
+    }
+    c.fdir.thruster_check = Some(MonitorConfig { threshold: 0.1, time_constant: 0.5, persistence: 1.0 });
+    c
+}
+
 fuzz_target!(|data: &[u8]| {
     let mut input = Input(data);
     let Some(which) = input.byte() else { return };
-    let config = match which % 3 {
+    let config = match which % 4 {
         0 => FswConfig::example_three_axis(),
         1 => FswConfig::example_geo(),
+        2 => redundant_thrusters(FswConfig::example_geo()),
         _ => FswConfig::example_spinner(),
     };
     let Ok(mut fsw) = Fsw::try_new(config) else { panic!("the example configurations are valid") };
