@@ -21,7 +21,7 @@ use aocs::fsw::events::{EventKind, TransitionCause};
 use aocs::fsw::modes::{Fault, ModeId};
 use aocs::plant::dynamics::dcm_body_from_inertial;
 use aocs::scenario::Scenario;
-use aocs::scenario::edge::{CommandKind, FaultEntry, FaultKind, SensorKind, TimelineEntry};
+use aocs::scenario::edge::{CommandKind, SensorKind, TimelineEntry};
 use aocs::scenario::fsw_config::fsw_config;
 use nalgebra::Vector3;
 
@@ -49,15 +49,8 @@ fn bad_point_at(limits: (Option<f64>, Option<f64>)) -> Scenario {
     s.edge.spacecraft.initial_rate_deg_s = [0.0; 3];
     let [roll, pitch, yaw] = s.edge.fsw.initial_target_euler_deg;
     s.edge.timeline = vec![TimelineEntry {
-        time_s: COMMAND_AT,
-        command: CommandKind::PointAt,
-        mode: None,
         target_euler_deg: Some([roll + 90.0, pitch, yaw]),
-        wheel: None,
-        healthy: None,
-        delta_v_m_s: None,
-        max_duration_s: None,
-        branch: None,
+        ..closed_loop_support::command(COMMAND_AT, CommandKind::PointAt)
     }];
     let fine = s.edge.fsw.modes.iter_mut().find(|m| m.mode == "fine_pointing").unwrap();
     (fine.max_attitude_error_deg, fine.max_rate_deg_s) = limits;
@@ -144,16 +137,8 @@ fn the_watchdog_ends_a_sun_acquisition_that_cannot_complete() {
     let dark = 4000.0;
     let mut s = closed_loop_support::shipped("leo_rw_slew");
     s.edge.timeline.clear();
-    s.edge.faults = [SensorKind::SunSensor, SensorKind::CoarseSunSensor, SensorKind::StarTracker]
-        .map(|sensor| FaultEntry {
-            time_s: 0.0,
-            kind: FaultKind::SensorDropout,
-            index: None,
-            sensor: Some(sensor),
-            bias: None,
-            duration_s: Some(dark),
-        })
-        .to_vec();
+    let sensors = [SensorKind::SunSensor, SensorKind::CoarseSunSensor, SensorKind::StarTracker];
+    s.edge.faults = closed_loop_support::dropouts(&sensors, 0.0, Some(dark));
     let rules = s.edge.fsw.modes.iter().find(|m| m.mode == "sun_acquisition").unwrap();
     let timeout = rules.timeout_s.unwrap();
     assert_eq!(rules.timeout_to.as_deref(), Some("safe"));

@@ -23,7 +23,7 @@ mod closed_loop_support;
 use aocs::fsw::events::EventKind;
 use aocs::fsw::modes::{Fault, ModeId};
 use aocs::scenario::Scenario;
-use aocs::scenario::edge::{FaultEntry, FaultKind, SensorKind};
+use aocs::scenario::edge::SensorKind;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 /// The equinox: the sun along the inertial X axis.
@@ -121,16 +121,8 @@ fn an_eclipse_is_predicted_at_the_sensors_edge_is_no_sun_fault_and_fine_pointing
 fn sun_sensors_lost_in_sunlight_are_a_dropout_within_the_allowed_gap_and_pointing_holds() {
     let mut s = leo_at_equinox();
     let (at, span) = (1000.0, 300.0);
-    s.edge.faults = [SensorKind::SunSensor, SensorKind::CoarseSunSensor]
-        .map(|sensor| FaultEntry {
-            time_s: at,
-            kind: FaultKind::SensorDropout,
-            index: None,
-            sensor: Some(sensor),
-            bias: None,
-            duration_s: Some(span),
-        })
-        .to_vec();
+    s.edge.faults =
+        closed_loop_support::dropouts(&[SensorKind::SunSensor, SensorKind::CoarseSunSensor], at, Some(span));
     let allowed = s.edge.fsw.fdir.sun_dropout_s.unwrap();
     let limit = s.edge.pass.max_pointing_error_deg.unwrap() * DEG;
     let tr = trace(&s, 2000.0, "sun-dropout");

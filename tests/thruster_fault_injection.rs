@@ -161,25 +161,12 @@ fn a_thruster_stuck_on_is_isolated_and_the_hold_resumes_on_the_redundant_branch(
 #[test]
 fn a_thruster_stuck_off_is_isolated_when_it_is_needed_and_the_re_pointing_completes() {
     let mut s = load();
-    s.edge.faults = vec![FaultEntry {
-        time_s: FAULT_AT,
-        kind: FaultKind::ThrusterStuckOff,
-        index: Some(1),
-        sensor: None,
-        bias: None,
-        duration_s: None,
-    }];
+    s.edge.faults =
+        vec![FaultEntry { index: Some(1), ..closed_loop_support::fault(FAULT_AT, FaultKind::ThrusterStuckOff) }];
     // Target 5 deg about -X from the current one: the body must turn about -X.
     s.edge.timeline = vec![TimelineEntry {
-        time_s: FAULT_AT,
-        command: CommandKind::PointAt,
-        mode: None,
         target_euler_deg: Some([-5.0, 0.0, 0.0]),
-        wheel: None,
-        healthy: None,
-        delta_v_m_s: None,
-        max_duration_s: None,
-        branch: None,
+        ..closed_loop_support::command(FAULT_AT, CommandKind::PointAt)
     }];
     let p = s.edge.fsw.thrusters.as_ref().unwrap().pwpf.as_ref().unwrap().clone();
     let (k, tau, u_m) = (p.gain, p.time_constant_s, THRUSTER_TORQUE);
@@ -211,15 +198,8 @@ fn the_ground_restores_the_primary_branch_after_a_transient_fault() {
     s.edge.faults[0].duration_s = Some(30.0);
     let restore_at = 600.0;
     s.edge.timeline = vec![TimelineEntry {
-        time_s: restore_at,
-        command: CommandKind::SelectThrusterBranch,
-        mode: None,
-        target_euler_deg: None,
-        wheel: None,
-        healthy: None,
-        delta_v_m_s: None,
-        max_duration_s: None,
         branch: Some(edge::ThrusterBranch::Primary),
+        ..closed_loop_support::command(restore_at, CommandKind::SelectThrusterBranch)
     }];
     let limit = s.edge.pass.max_pointing_error_deg.unwrap() * DEG;
     let (mut detections, mut cleared, mut peak, mut primary_on) = (0, None, 0.0f64, 0.0);

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use aocs::closed_loop::ClosedLoop;
 use aocs::record::Record;
 use aocs::run::{Outputs, Simulation};
+use aocs::scenario::edge::{CommandKind, FaultEntry, FaultKind, SensorKind, TimelineEntry};
 use aocs::scenario::{self, Scenario, si::Overrides};
 use aocs::telemetry::sink::LogFile;
 use aocs::telemetry::{McapLog, RunInfo};
@@ -36,4 +37,35 @@ pub fn run(s: &Scenario, duration: f64, tag: &str, mut each: impl FnMut(&ClosedL
     }
     std::fs::remove_dir_all(&dir).ok();
     sim
+}
+
+/// A `[[faults]]` entry of `kind` from `time_s` [s], with no unit, sensor, bias or
+/// duration (set those on the result).
+pub fn fault(time_s: f64, kind: FaultKind) -> FaultEntry {
+    FaultEntry { time_s, kind, index: None, sensor: None, bias: None, duration_s: None }
+}
+
+/// Sensor dropouts of every sensor in `sensors` from `time_s` [s] for `duration_s` [s]
+/// (`None`: to the end).
+pub fn dropouts(sensors: &[SensorKind], time_s: f64, duration_s: Option<f64>) -> Vec<FaultEntry> {
+    sensors
+        .iter()
+        .map(|s| FaultEntry { sensor: Some(*s), duration_s, ..fault(time_s, FaultKind::SensorDropout) })
+        .collect()
+}
+
+/// A `[[timeline]]` entry sending `command` at `time_s` [s], with no arguments (set
+/// those on the result).
+pub fn command(time_s: f64, command: CommandKind) -> TimelineEntry {
+    TimelineEntry {
+        time_s,
+        command,
+        mode: None,
+        target_euler_deg: None,
+        wheel: None,
+        healthy: None,
+        delta_v_m_s: None,
+        max_duration_s: None,
+        branch: None,
+    }
 }
