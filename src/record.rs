@@ -6,8 +6,7 @@
 
 use std::collections::BTreeMap;
 
-/// Standard gravity, for propellant from specific impulse [m/s²].
-pub const G0_M_S2: f64 = 9.806_65;
+use crate::scenario::si::STANDARD_GRAVITY_M_S2;
 
 /// The state of the spacecraft at one flight-software cycle, SI.
 #[derive(Debug, Clone, Copy)]
@@ -101,6 +100,8 @@ pub struct Record {
     pub peak_wheel_momentum: Vec<f64>,
     /// Totals per thruster.
     pub thrusters: Vec<ThrusterStats>,
+    /// Apogee engine totals (burn time and propellant).
+    pub engine: ThrusterStats,
     /// Telecommands sent.
     pub telecommands: u64,
     /// Simulation time reached [s].
@@ -163,8 +164,19 @@ impl Record {
     pub fn thruster_firing(&mut self, index: usize, on_time: f64, force: f64, isp: f64) {
         if let Some(t) = self.thrusters.get_mut(index) {
             t.on_time += on_time;
-            t.propellant += force * on_time / (isp * G0_M_S2);
+            t.propellant += force * on_time / (isp * STANDARD_GRAVITY_M_S2);
         }
+    }
+
+    /// Adds `burn` [s] of apogee-engine firing at `thrust` [N] and `isp` [s].
+    pub fn engine_firing(&mut self, burn: f64, thrust: f64, isp: f64) {
+        self.engine.on_time += burn;
+        self.engine.propellant += thrust * burn / (isp * STANDARD_GRAVITY_M_S2);
+    }
+
+    /// Propellant of the thrusters and the engine [kg].
+    pub fn total_propellant(&self) -> f64 {
+        self.thrusters.iter().map(|t| t.propellant).fold(self.engine.propellant, |a, b| a + b)
     }
 
     /// Records a mode transition.
@@ -232,7 +244,13 @@ mod tests {
         let mut r = Record::new(0.0, 0.0, 2);
         r.thruster_firing(1, 10.0, 10.0, 200.0);
         // m = F t / (Isp g0) = 100 / 1961.33
-        assert!((r.thrusters[1].propellant - 100.0 / (200.0 * G0_M_S2)).abs() < 1e-15);
+        assert!((r.thrusters[1].propellant - 100.0 / (200.0 * STANDARD_GRAVITY_M_S2)).abs() < 1e-15);
+        // The engine's propellant counts in the total: 420 N for 10 s at 320 s.
+        r.engine_firing(10.0, 420.0, 320.0);
+        let engine = 4200.0 / (320.0 * STANDARD_GRAVITY_M_S2);
+        assert!((r.engine.propellant - engine).abs() < 1e-15 && r.engine.on_time == 10.0);
+        let thrusters: f64 = r.thrusters.iter().map(|t| t.propellant).sum();
+        assert!((r.total_propellant() - thrusters - engine).abs() < 1e-15);
         assert_eq!(r.total_on_time(), 10.0);
     }
 }

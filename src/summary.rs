@@ -163,7 +163,9 @@ pub fn build(id: &RunId<'_>, record: &Record, criteria: &Criteria, exit: &ExitRe
     }
     m.insert("thruster_on_time_s".into(), num(record.total_on_time()));
     m.insert("spin_axis_travel_deg".into(), num(record.spin_axis_travel().to_degrees()));
-    m.insert("propellant_kg".into(), num(record.thrusters.iter().map(|t| t.propellant).fold(0.0, |a, b| a + b)));
+    m.insert("engine.burn_time_s".into(), num(record.engine.on_time));
+    m.insert("engine.propellant_kg".into(), num(record.engine.propellant));
+    m.insert("propellant_kg".into(), num(record.total_propellant()));
     let results = evaluate(criteria, record);
     let all = results.iter().all(|r| r.passed);
     for r in &results {

@@ -47,6 +47,8 @@ pub struct ClosedLoop {
     wheel_inertia: Vec<f64>,
     /// Force [N] and specific impulse [s] of each thruster.
     thrusters: Vec<(f64, f64)>,
+    /// Thrust [N] and specific impulse [s] of the apogee engine, if fitted.
+    engine: Option<(f64, f64)>,
     /// Time the current FSW cycle began [s].
     cycle_start: f64,
 }
@@ -92,6 +94,7 @@ impl ClosedLoop {
             inputs,
             wheel_inertia,
             thrusters,
+            engine: scenario.edge.spacecraft.engine.as_ref().map(|e| (e.thrust_n, e.isp_s)),
             cycle_start: 0.0,
         })
     }
@@ -203,6 +206,9 @@ impl Simulation for ClosedLoop {
         self.bus.latch_valves(&self.last.commands, &mut self.inputs);
         for (i, (on, (force, isp))) in self.inputs.thruster_on_times.iter().zip(&self.thrusters).enumerate() {
             out.record.thruster_firing(i, *on, *force, *isp);
+        }
+        if let (Some((thrust, isp)), true) = (self.engine, self.inputs.engine_on) {
+            out.record.engine_firing(rates.dt, thrust, isp);
         }
         if out.log_step {
             telemetry::log_all(self, t, out)?;
