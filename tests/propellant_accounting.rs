@@ -1,7 +1,8 @@
 //! The summary's propellant is what the plant burnt: on the `[ci]` variant of
 //! `configs/geo_mission.toml` (separation to after the first apogee boost, 420 N at
-//! 320 s for the 490 m/s of about 45 min, plus the 10 N thrusters), `propellant_kg` equals the drop of
-//! the plant's mass, and the engine's share is its burn time × F / (g₀ I_sp).
+//! 320 s for the 490 m/s, about 45 min, plus the 10 N thrusters), `propellant_kg`
+//! equals the drop of the plant's mass, and the engine's share is its burn time
+//! × F / (g₀ I_sp).
 
 #![allow(clippy::unwrap_used, clippy::expect_used)] // tests may panic
 
