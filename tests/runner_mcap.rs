@@ -35,8 +35,16 @@ fn write_log(n: usize) -> Vec<u8> {
         log.log(t, &Estimate { q, rate_rad_s: [0.0; 3], valid: true }).unwrap();
         log.log(t, &AttitudeError { roll_deg: 0.1, pitch_deg: -0.2, yaw_deg: 0.3, q_error: [0.0, 0.0, 0.0, 1.0] })
             .unwrap();
-        log.log(t, &Commands { wheel_torque_nm: vec![0.01; 4], thruster_on_time_s: vec![], dipole_am2: vec![1.0; 3] })
-            .unwrap();
+        log.log(
+            t,
+            &Commands {
+                wheel_torque_nm: vec![0.01; 4],
+                thruster_on_time_s: vec![],
+                dipole_am2: vec![1.0; 3],
+                thruster_branch: "primary".to_owned(),
+            },
+        )
+        .unwrap();
         log.log(
             t,
             &Wheels {

@@ -84,3 +84,25 @@ fn wheel_failure_is_isolated_by_the_flight_software_during_the_slew() {
     assert!(t > 230.0 && t < 200.0 + 133.0, "isolated at {t} s");
     assert_eq!(summary["final_mode"], "fine_pointing");
 }
+
+#[test]
+fn thruster_failure_logs_the_branch_switch_on_the_commands_channel() {
+    // Thruster 0 sticks open at 300 s; the flight software flies branch B from its
+    // detection on, and /fsw/commands says so at every log sample after it.
+    let file = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/thruster_failure.toml");
+    let out = std::env::temp_dir().join(format!("aocs-thruster-failure-{}", std::process::id()));
+    assert_eq!(run_ci(&file, &out).0, Some(0));
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let contents = runner_support::read_mcap(&std::fs::read(out.join("run.mcap")).unwrap());
+    std::fs::remove_dir_all(&out).ok();
+    let detected = summary["faults"].as_array().unwrap().iter().find(|f| f["name"] == "thruster_failure");
+    let t = detected.expect("the flight software never flagged the thruster")["time_s"].as_f64().unwrap();
+    let commands = &contents.messages["/fsw/commands"];
+    for (ns, m) in commands {
+        let (time, branch) = (*ns as f64 * 1e-9, m["thruster_branch"].as_str().unwrap());
+        let expected = if time < t { "primary" } else { "redundant" };
+        assert_eq!(branch, expected, "at {time} s (detected at {t} s)");
+    }
+    println!("thruster failure at 300 s, detected at {t} s; {} command samples checked", commands.len());
+}

@@ -137,7 +137,7 @@ impl Topic {
             Topic::FswCommands => (
                 "Actuator commands",
                 json!({"wheel_torque_nm": vec_any("N·m"), "thruster_on_time_s": vec_any("s"),
-                       "dipole_am2": vec_any("A·m²")}),
+                       "dipole_am2": vec_any("A·m²"), "thruster_branch": string()}),
             ),
             Topic::Wheels => (
                 "Wheel states",
@@ -309,6 +309,8 @@ message!(Commands, FswCommands, "`/fsw/commands`." {
     thruster_on_time_s: Vec<f64>,
     /// Torquer dipole commands [A·m²].
     dipole_am2: Vec<f64>,
+    /// Thruster branch whose latch valve is open: `primary` or `redundant`.
+    thruster_branch: String,
 });
 message!(Wheels, Wheels, "`/wheels`." {
     /// Wheel speeds [rad/s].
