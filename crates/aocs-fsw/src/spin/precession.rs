@@ -190,8 +190,9 @@ impl PrecessionPlanner {
     /// # Errors
     /// θ₀ outside (0, π); scheme A with ν outside (0, π/2] or no intervals; scheme B with
     /// sin(πκ I₃/I₁) <= 0; more kicks than [`MAX_KICKS`]; a kick the jets cannot
-    /// realise with non-negative on-times, or only with an on-time below the minimum
-    /// (`minimum_on_time`, Inconsistent).
+    /// realise with non-negative on-times, or only with every used on-time below the
+    /// minimum (`minimum_on_time`, Inconsistent; one short jet is dropped, see
+    /// `allocate`).
     pub fn plan(&self, request: &PrecessionRequest) -> Result<PrecessionPlan, ConfigError> {
         let theta = positive("cone_angle", request.cone_angle)?;
         if theta >= PI {
@@ -310,7 +311,10 @@ impl PrecessionPlanner {
     }
 
     /// Cheapest (least total on-time) combination of one or two jets that produces the
-    /// body impulse `m` with every used on-time at or above the minimum.
+    /// body impulse `m` with every used on-time at or above the minimum. A pair whose
+    /// exact split needs one jet for less than the minimum also offers the other jet
+    /// alone, fired for the projection of `m` on it: that impulse errs by less than the
+    /// dropped jet's minimum impulse bit, the resolution of the set anyway.
     fn allocate(&self, m: [f64; 2]) -> Result<[f64; MAX_JETS], ConfigError> {
         let jets = self.config.jets.get(..self.config.jet_count).unwrap_or(&[]);
         let min = self.config.minimum_on_time;
@@ -322,6 +326,7 @@ impl PrecessionPlanner {
                 best = Some((total, times));
             }
         };
+        let projection = |k: usize, [x, y]: [f64; 2]| single(k, (x * m[0] + y * m[1]) / (x * x + y * y));
         let cross = |[ax, ay]: [f64; 2], [bx, by]: [f64; 2]| ax * by - ay * bx;
         let norm_m = libm::hypot(m[0], m[1]);
         for (i, &ti) in jets.iter().enumerate() {
@@ -342,6 +347,11 @@ impl PrecessionPlanner {
                         *t = b;
                     }
                     consider(times);
+                    if a < min && b >= min {
+                        consider(projection(j, tj));
+                    } else if b < min && a >= min {
+                        consider(projection(i, ti));
+                    }
                 }
             }
         }
@@ -533,6 +543,24 @@ mod tests {
         let mut c = p.config;
         c.jet_count = 0;
         assert_eq!(PrecessionPlanner::try_new(c).unwrap_err().parameter, "jet_count");
+    }
+
+    #[test]
+    fn a_jet_share_below_the_minimum_on_time_is_dropped_within_one_impulse_bit() {
+        let p = planner();
+        let (jets, min) = (p.config.jets, p.config.minimum_on_time);
+        // 10 s of jet 0 and half a minimum pulse of jet 1: that pair is not flyable, and
+        // jets 1 and 4 would fly it exactly for three times the gas.
+        let m = [10.0 * jets[0][0] + 0.5 * min * jets[1][0], 10.0 * jets[0][1] + 0.5 * min * jets[1][1]];
+        let on = p.allocate(m).unwrap();
+        assert!(on[0] > 10.0 && on.iter().skip(1).all(|t| *t == 0.0), "{on:?}");
+        let error = libm::hypot(m[0] - on[0] * jets[0][0], m[1] - on[0] * jets[0][1]);
+        let bit = min * libm::hypot(jets[1][0], jets[1][1]);
+        assert!(error < bit, "{error} vs one bit {bit}");
+        // A flyable pair is still flown exactly.
+        let m2 = [10.0 * jets[0][0] + 2.0 * min * jets[1][0], 10.0 * jets[0][1] + 2.0 * min * jets[1][1]];
+        let on2 = p.allocate(m2).unwrap();
+        assert!((on2[0] - 10.0).abs() < 1e-9 && (on2[1] - 2.0 * min).abs() < 1e-9, "{on2:?}");
     }
 
     #[test]
