@@ -197,6 +197,12 @@ impl Record {
         a.cross(&b).norm().atan2(a.dot(&b))
     }
 
+    /// The modes in the order they were entered, from the initial one.
+    pub fn visited_modes(&self) -> Vec<&str> {
+        let first = self.transitions.first().map_or(self.mode.as_str(), |t| t.from.as_str());
+        std::iter::once(first).chain(self.transitions.iter().map(|t| t.to.as_str())).collect()
+    }
+
     /// Total thruster on-time [s].
     pub fn total_on_time(&self) -> f64 {
         self.thrusters.iter().map(|t| t.on_time).fold(0.0, |a, b| a + b)

@@ -68,6 +68,15 @@ pub fn evaluate(criteria: &Criteria, record: &Record) -> Vec<CriterionResult> {
             passed: &record.mode == mode,
         });
     }
+    if let Some(sequence) = &criteria.mode_sequence {
+        let visited = record.visited_modes();
+        out.push(CriterionResult {
+            name: "mode_sequence",
+            passed: is_subsequence(sequence, &visited),
+            value: json!(visited),
+            limit: json!(sequence),
+        });
+    }
     let mut upper = |name, value: f64, limit: Option<f64>| {
         if let Some(limit) = limit {
             out.push(CriterionResult { name, value: json!(value), limit: json!(limit), passed: value <= limit });
@@ -90,6 +99,12 @@ pub fn evaluate(criteria: &Criteria, record: &Record) -> Vec<CriterionResult> {
         });
     }
     out
+}
+
+/// Whether `wanted` appears in `visited` in order (other entries may come between).
+fn is_subsequence(wanted: &[String], visited: &[&str]) -> bool {
+    let mut rest = visited.iter();
+    wanted.iter().all(|w| rest.any(|v| v == w))
 }
 
 /// Finite numbers as JSON numbers, others as `null` (JSON has no infinity).
@@ -240,6 +255,26 @@ mod tests {
         assert!(!passed(&bad));
         assert_eq!(bad["pass.max_pointing_error_deg.verdict"], "fail");
         assert_eq!(bad["pass.final_mode.verdict"], "pass");
+    }
+
+    #[test]
+    fn mode_sequence_holds_in_order_with_other_modes_between_and_fails_out_of_order() {
+        use crate::record::Transition;
+        let mut r = record(0.1);
+        for (from, to) in [("rate_damping", "sun_acquisition"), ("sun_acquisition", "safe"), ("safe", "normal")] {
+            r.transition(Transition { time: 1.0, from: from.into(), to: to.into(), reason: String::new() });
+        }
+        let check = |wanted: &[&str]| {
+            let c = Criteria { mode_sequence: Some(wanted.iter().map(|m| (*m).to_owned()).collect()), ..criteria() };
+            let s = build(&id(), &r, &c, &ExitReason::Completed);
+            (s["pass.mode_sequence.verdict"] == "pass", s["pass.mode_sequence.value"].clone())
+        };
+        let (ok, visited) = check(&["rate_damping", "normal"]);
+        assert!(ok);
+        assert_eq!(visited, json!(["rate_damping", "sun_acquisition", "safe", "normal"]));
+        assert!(!check(&["normal", "sun_acquisition"]).0, "out of order");
+        assert!(!check(&["rate_damping", "fine_pointing"]).0, "never entered");
+        assert!(!check(&["normal", "normal"]).0, "entered once only");
     }
 
     #[test]

@@ -8,7 +8,7 @@ use aocs_fsw::modes::ModeId;
 use nalgebra::{Matrix3, SymmetricEigen};
 
 use super::edge::{
-    CommandKind, FaultEntry, FaultKind, ScenarioFile, SensorKind, Sensors, ThrusterBranch, TimelineEntry,
+    CommandKind, FaultEntry, FaultKind, Pass, ScenarioFile, SensorKind, Sensors, ThrusterBranch, TimelineEntry,
 };
 use super::path::KeyPath;
 
@@ -205,11 +205,18 @@ fn check_mode(at: KeyPath, name: &str) -> Result<(), Failure> {
     Err((at, format!("must be a mode name ({}), got \"{name}\"", names.join(", "))))
 }
 
+/// The mode names of a `[pass]` table, with their keys under `prefix`.
+fn pass_modes<'a>(prefix: &str, p: &'a Pass) -> Vec<(KeyPath, &'a str)> {
+    let sequence = p.mode_sequence.iter().flatten().enumerate();
+    let sequence = sequence.map(|(i, m)| (path(&format!("{prefix}.mode_sequence")).index(i), m.as_str()));
+    p.final_mode.as_deref().map(|m| (path(&format!("{prefix}.final_mode")), m)).into_iter().chain(sequence).collect()
+}
+
 fn check_modes(s: &ScenarioFile) -> Result<(), Failure> {
     let mut named: Vec<(KeyPath, &str)> = Vec::new();
-    named.extend(s.pass.final_mode.as_deref().map(|m| (path("pass.final_mode"), m)));
+    named.extend(pass_modes("pass", &s.pass));
     if let Some(ci) = &s.ci {
-        named.extend(ci.pass.final_mode.as_deref().map(|m| (path("ci.pass.final_mode"), m)));
+        named.extend(pass_modes("ci.pass", &ci.pass));
     }
     named.into_iter().try_for_each(|(at, m)| check_mode(at, m))
 }

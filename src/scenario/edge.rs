@@ -498,6 +498,10 @@ pub struct Pass {
     /// Mode the run must end in.
     #[serde(default)]
     pub final_mode: Option<String>,
+    /// Modes the run must enter in this order, from its initial mode (others may come
+    /// between).
+    #[serde(default)]
+    pub mode_sequence: Option<Vec<String>>,
     /// Largest allowed attitude error (any axis) after `pointing_after_s` [deg].
     #[serde(default)]
     pub max_pointing_error_deg: Option<f64>,

@@ -866,6 +866,14 @@ pub const KEYS: &[KeyInfo] = &[
     table("pass", Value("{}"), "declared pass criteria of the full run; each present is evaluated"),
     key("pass.final_mode", "string", "-", Absent, Any, "mode the run must end in (a mode name)"),
     key(
+        "pass.mode_sequence",
+        "[string]",
+        "-",
+        Absent,
+        Any,
+        "modes the run must enter in this order from its initial mode (others may come between)",
+    ),
+    key(
         "pass.max_pointing_error_deg",
         "float",
         "deg",
@@ -905,6 +913,7 @@ pub const KEYS: &[KeyInfo] = &[
     key("ci.duration_s", "float", "s", Required, Positive, "simulated duration of the CI variant"),
     table("ci.pass", Value("{}"), "criteria of the CI variant (replace [pass])"),
     key("ci.pass.final_mode", "string", "-", Absent, Any, PASS_DOC),
+    key("ci.pass.mode_sequence", "[string]", "-", Absent, Any, PASS_DOC),
     key("ci.pass.max_pointing_error_deg", "float", "deg", Absent, Positive, PASS_DOC),
     key("ci.pass.pointing_after_s", "float", "s", Value("0.0"), NonNegative, PASS_DOC),
     key("ci.pass.settle_s", "float", "s", Value("0.0"), NonNegative, PASS_DOC),

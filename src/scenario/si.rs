@@ -110,6 +110,8 @@ pub struct TimedFault {
 pub struct Criteria {
     /// Required final mode.
     pub final_mode: Option<String>,
+    /// Modes to pass through in this order.
+    pub mode_sequence: Option<Vec<String>>,
     /// Largest attitude error on any axis [rad] after `pointing_after` [s].
     pub max_pointing_error: Option<f64>,
     /// Start of the pointing window [s].
@@ -132,6 +134,7 @@ impl From<&Pass> for Criteria {
     fn from(p: &Pass) -> Self {
         Self {
             final_mode: p.final_mode.clone(),
+            mode_sequence: p.mode_sequence.clone(),
             max_pointing_error: p.max_pointing_error_deg.map(deg),
             pointing_after: p.pointing_after_s,
             settle: p.settle_s,
