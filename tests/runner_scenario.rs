@@ -366,3 +366,27 @@ fn key_paths_point_where_the_message_says() {
     let span = s.span_of(&KeyPath::parse("spacecraft.torquers[0].max_dipole_am2"));
     assert_eq!(&MINIMAL[span], "10.0");
 }
+
+/// The star tracker's bias and the tachometers' resolution come from the scenario, with
+/// defaults that keep the plant's (3 arcsec per axis; 64 counts per revolution in the
+/// 0.1 s gate, one count 2π/6.4 rad/s).
+#[test]
+fn star_tracker_bias_and_tachometer_resolution_reach_the_plant() {
+    use aocs::closed_loop::plant_setup::plant_config;
+    let arcsec = std::f64::consts::PI / 180.0 / 3600.0;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/leo_rw_slew.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let default = plant_config(&scenario::parse("leo.toml", &text).unwrap(), 1).unwrap();
+    assert!((default.sensors.star_trackers[0].bias - nalgebra::Vector3::repeat(3.0 * arcsec)).norm() < 1e-15);
+    let lsb = std::f64::consts::TAU / (64.0 * 0.1);
+    assert!(default.sensors.tachometers.iter().all(|t| (t.channel.lsb - lsb).abs() < 1e-12));
+    let edited = text
+        .replace("noise_arcsec = 5.0\n", "noise_arcsec = 5.0\nbias_arcsec = [0.0, -1.0, 2.0]\n")
+        .replace("max_speed_rpm = 6000.0\n", "max_speed_rpm = 6000.0\ntachometer_counts_per_rev = 4096.0\n");
+    let config = plant_config(&scenario::parse("leo.toml", &edited).unwrap(), 1).unwrap();
+    let bias = config.sensors.star_trackers[0].bias / arcsec;
+    assert!((bias - nalgebra::Vector3::new(0.0, -1.0, 2.0)).norm() < 1e-9, "{bias:?}");
+    assert_eq!(config.sensors.tachometers.len(), 4);
+    let fine = std::f64::consts::TAU / (4096.0 * 0.1);
+    assert!(config.sensors.tachometers.iter().all(|t| (t.channel.lsb - fine).abs() < 1e-12));
+}

@@ -82,7 +82,15 @@ fn orbit(o: &edge::Orbit, mass: f64) -> Result<CowellConfig, String> {
     })
 }
 
-fn sensors(x: &Sensors, fsw_period: f64, wheels: usize) -> aocs_plant::plant::SensorSuiteConfig {
+/// The tachometer of wheel `wheel`: `counts` per revolution in its gate (the plant's
+/// default period), so one count is `2π / (counts · period)` [rad/s].
+fn tachometer(wheel: usize, counts: f64) -> WheelTachometerConfig {
+    let base = WheelTachometerConfig::default();
+    let channel = ChannelConfig { lsb: std::f64::consts::TAU / (counts * base.period), ..base.channel };
+    WheelTachometerConfig { wheel, channel, ..base }
+}
+
+fn sensors(x: &Sensors, fsw_period: f64, counts_per_rev: &[f64]) -> aocs_plant::plant::SensorSuiteConfig {
     let mut suite = aocs_plant::plant::SensorSuiteConfig::default();
     if let Some(g) = &x.gyro {
         suite.rate_gyros.push(RateGyroConfig {
@@ -99,6 +107,7 @@ fn sensors(x: &Sensors, fsw_period: f64, wheels: usize) -> aocs_plant::plant::Se
             cross_boresight_noise: noise,
             about_boresight_noise: noise,
             sun_exclusion: deg(st.sun_exclusion_deg),
+            bias: v3(st.bias_arcsec.map(arcsec)),
             ..StarTrackerConfig::default()
         });
     }
@@ -134,8 +143,7 @@ fn sensors(x: &Sensors, fsw_period: f64, wheels: usize) -> aocs_plant::plant::Se
         let axis = ChannelConfig { noise: m.noise_nt * 1e-9, range: 65e-6, ..ChannelConfig::IDEAL };
         suite.magnetometers.push(MagnetometerConfig { axes: [axis; 3], ..MagnetometerConfig::default() });
     }
-    suite.tachometers =
-        (0..wheels).map(|wheel| WheelTachometerConfig { wheel, ..WheelTachometerConfig::default() }).collect();
+    suite.tachometers = counts_per_rev.iter().enumerate().map(|(wheel, n)| tachometer(wheel, *n)).collect();
     suite
 }
 
@@ -217,7 +225,8 @@ pub fn plant_config(s: &Scenario, seed: u64) -> Result<PlantConfig, String> {
         .collect();
     config.engine = sc.engine.as_ref().map(engine);
     config.standard_gravity = STANDARD_GRAVITY_M_S2;
-    config.sensors = sensors(&sc.sensors, fsw_period, sc.wheels.len());
+    let counts: Vec<f64> = sc.wheels.iter().map(|w| w.tachometer_counts_per_rev).collect();
+    config.sensors = sensors(&sc.sensors, fsw_period, &counts);
     config.seed = seed;
     Ok(config)
 }

@@ -149,6 +149,13 @@ pub struct Wheel {
     /// Initial speed [rpm].
     #[serde(default)]
     pub initial_speed_rpm: f64,
+    /// Tachometer resolution: counts per revolution in its 0.1 s gate [-].
+    #[serde(default = "default_tachometer_counts")]
+    pub tachometer_counts_per_rev: f64,
+}
+
+fn default_tachometer_counts() -> f64 {
+    64.0
 }
 
 /// `[[spacecraft.thrusters]]`.
@@ -264,6 +271,13 @@ pub struct StarTracker {
     /// Exclusion half-angle about the sun [deg].
     #[serde(default)]
     pub sun_exclusion_deg: f64,
+    /// Constant attitude bias (misalignment), a small rotation per body axis [arcsec].
+    #[serde(default = "default_star_tracker_bias")]
+    pub bias_arcsec: [f64; 3],
+}
+
+fn default_star_tracker_bias() -> [f64; 3] {
+    [3.0; 3]
 }
 
 /// `[spacecraft.sensors.sun_sensor]`.

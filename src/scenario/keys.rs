@@ -171,6 +171,14 @@ pub const KEYS: &[KeyInfo] = &[
     key("spacecraft.wheels[].max_torque_nm", "float", "N·m", Required, Positive, "torque limit"),
     key("spacecraft.wheels[].max_speed_rpm", "float", "rpm", Required, Positive, "speed limit"),
     key("spacecraft.wheels[].initial_speed_rpm", "float", "rpm", Value("0.0"), Any, "initial speed, within the limit"),
+    key(
+        "spacecraft.wheels[].tachometer_counts_per_rev",
+        "float",
+        "-",
+        Value("64.0"),
+        Positive,
+        "tachometer resolution: counts per revolution in its 0.1 s gate",
+    ),
     tables("spacecraft.thrusters", "thrusters"),
     key(
         "spacecraft.thrusters[].position_m",
@@ -271,6 +279,14 @@ pub const KEYS: &[KeyInfo] = &[
         Value("0.0"),
         Closed(0.0, 90.0),
         "exclusion half-angle about the sun",
+    ),
+    key(
+        "spacecraft.sensors.star_tracker.bias_arcsec",
+        "[float; 3]",
+        "arcsec",
+        Value("[3.0, 3.0, 3.0]"),
+        Any,
+        "constant attitude bias (misalignment), small rotation per body axis",
     ),
     table("spacecraft.sensors.sun_sensor", Absent, "sun sensor"),
     key(
