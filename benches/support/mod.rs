@@ -101,13 +101,18 @@ impl Driver {
 
 /// `FswConfig::example_three_axis` with the pointing target of `configs/leo_rw_slew.toml`
 /// (star tracker clear of the sun and the earth), the plant of that scenario, brought
-/// from its 5 deg/s tumble to 200 s of fine pointing: quaternion law, four-wheel
+/// from its 5 deg/s tumble to 200 s of fine pointing with the scenario's fault
+/// detectors: quaternion law, four-wheel
 /// distribution with null-space control, and magnetic unloading of the momentum the
 /// detumble left in the wheels.
 pub fn fine_pointing() -> Captured {
     let scenario = load("leo_rw_slew.toml");
     let mut config = FswConfig::example_three_axis();
-    config.initial_target = aocs::scenario::fsw_config::fsw_config(&scenario.edge).unwrap().initial_target;
+    let from_scenario = aocs::scenario::fsw_config::fsw_config(&scenario.edge).unwrap();
+    config.initial_target = from_scenario.initial_target;
+    // The scenario's fault detectors: its wheel check sits above the plant tachometers'
+    // quantisation (the example's 0.02 N·m isolates a healthy wheel against them).
+    config.fdir = from_scenario.fdir;
     let c = Driver::new(&scenario, config).capture_in(ModeId::FinePointing, 200.0, 4000.0);
     let cmd = &c.output.commands;
     assert!(cmd.dipole.norm() > 0.0, "magnetic unloading must be active in the benchmarked cycle");
