@@ -8,13 +8,11 @@
 //! `q_true = q_est δq(δθ)` and the bias error. Gyro propagation uses the kinematics of
 //! Sidi Eq. 4.7.13 with the bias-corrected rate.
 
+use super::covariance::{Blocks, Mat6};
 use crate::attitude::{Quaternion, propagate, skew};
 use crate::error::{ConfigError, positive};
 use crate::{Matrix3, Vector3};
-use nalgebra::{SMatrix, SVector};
-
-type Mat6 = SMatrix<f64, 6, 6>;
-type Mat36 = SMatrix<f64, 3, 6>;
+use nalgebra::SVector;
 
 /// Noise model and initial uncertainty of the filter.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -130,18 +128,16 @@ impl Mekf {
         }
         let omega = self.corrected_rate(gyro);
         self.attitude = propagate(&self.attitude, &omega, dt);
-        let mut phi = Mat6::identity();
-        phi.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() - skew(&omega) * dt));
-        phi.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-Matrix3::identity() * dt));
+        // Φ = [[I − [ω×] Δt, −Δt I], [0, I]].
+        let a = Matrix3::identity() - skew(&omega) * dt;
         let (sv, su) = (self.config.gyro_angle_random_walk, self.config.gyro_rate_random_walk);
         let (sv2, su2) = (sv * sv, su * su);
-        let mut q = Mat6::zeros();
-        q.fixed_view_mut::<3, 3>(0, 0).copy_from(&(Matrix3::identity() * (sv2 * dt + su2 * dt * dt * dt / 3.0)));
-        q.fixed_view_mut::<3, 3>(0, 3).copy_from(&(Matrix3::identity() * (-su2 * dt * dt / 2.0)));
-        q.fixed_view_mut::<3, 3>(3, 0).copy_from(&(Matrix3::identity() * (-su2 * dt * dt / 2.0)));
-        q.fixed_view_mut::<3, 3>(3, 3).copy_from(&(Matrix3::identity() * (su2 * dt)));
-        let p = phi * self.covariance * phi.transpose() + q;
-        self.covariance = symmetrise(&p);
+        let q = Blocks {
+            p11: Matrix3::identity() * (sv2 * dt + su2 * dt * dt * dt / 3.0),
+            p12: Matrix3::identity() * (-su2 * dt * dt / 2.0),
+            p22: Matrix3::identity() * (su2 * dt),
+        };
+        self.covariance = Blocks::of(&self.covariance).propagate(&a, dt, &q).matrix();
     }
 
     /// Update with a measured attitude quaternion (star tracker, reference -> body) of
@@ -152,9 +148,7 @@ impl Mekf {
         };
         let dq = self.attitude.error_to(&m);
         let z = 2.0 * dq.vector() / dq.scalar().max(1e-12);
-        let mut h = Mat36::zeros();
-        h.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
-        self.update(&z, &h, sigma)
+        self.update(&z, &Matrix3::identity(), sigma)
     }
 
     /// Update with a unit direction measured in body axes (`body`) whose reference-frame
@@ -167,16 +161,17 @@ impl Mekf {
             return Update::Invalid;
         }
         let predicted = self.attitude.ref_to_body(&r);
-        let mut h = Mat36::zeros();
-        h.fixed_view_mut::<3, 3>(0, 0).copy_from(&skew(&predicted));
-        self.update(&(b - predicted), &h, sigma)
+        self.update(&(b - predicted), &skew(&predicted), sigma)
     }
 
-    /// The Kalman update with the Joseph form of the covariance.
-    fn update(&mut self, innovation: &Vector3, h: &Mat36, sigma: f64) -> Update {
-        let r = Matrix3::identity() * (sigma * sigma);
+    /// The Kalman update with the Joseph form of the covariance, for a measurement of
+    /// the attitude error only: `H = [h, 0]`.
+    fn update(&mut self, innovation: &Vector3, h: &Matrix3, sigma: f64) -> Update {
+        let r = sigma * sigma;
+        let blocks = Blocks::of(&self.covariance);
+        let (u1, u2) = blocks.times_h_transpose(h);
         // A unit-vector measurement has no component along itself: keep S invertible.
-        let s = h * self.covariance * h.transpose() + r;
+        let s = h * u1 + Matrix3::identity() * r;
         let Some(s_inv) = s.try_inverse() else { return Update::Invalid };
         let nis = (innovation.transpose() * s_inv * innovation).x;
         if !nis.is_finite() {
@@ -186,21 +181,14 @@ impl Mekf {
         if nis > self.config.innovation_gate {
             return Update::Gated;
         }
-        let k = self.covariance * h.transpose() * s_inv;
-        let dx = k * innovation;
-        let dtheta: Vector3 = dx.fixed_rows::<3>(0).into_owned();
-        let dbias: Vector3 = dx.fixed_rows::<3>(3).into_owned();
+        let (k1, k2) = (u1 * s_inv, u2 * s_inv);
+        let (dtheta, dbias) = (k1 * innovation, k2 * innovation);
         let correction = Quaternion::from_parts(&(dtheta * 0.5), 1.0);
         self.attitude = (self.attitude * correction).try_normalize().unwrap_or(self.attitude).canonical();
         self.bias += dbias;
-        let ikh = Mat6::identity() - k * h;
-        self.covariance = symmetrise(&(ikh * self.covariance * ikh.transpose() + k * r * k.transpose()));
+        self.covariance = blocks.joseph(h, &k1, &k2, r).matrix();
         Update::Accepted
     }
-}
-
-fn symmetrise(p: &Mat6) -> Mat6 {
-    (p + p.transpose()) * 0.5
 }
 
 #[cfg(test)]

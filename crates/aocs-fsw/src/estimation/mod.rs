@@ -1,5 +1,6 @@
 //! Attitude and rate determination from sensors.
 
+mod covariance;
 mod earth_sensor;
 mod mekf;
 mod rate;
