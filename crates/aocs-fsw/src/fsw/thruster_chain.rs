@@ -148,21 +148,11 @@ impl ThrusterChain {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::actuation::{Thruster, ThrusterSetConfig};
+    use crate::actuation::ThrusterSetConfig;
+    use crate::fsw::example_geo::six_thruster_set;
 
     fn config(pwpf: Option<[PwpfConfig; 3]>) -> ThrustersConfig {
-        let mut thrusters = [Thruster::default(); MAX_THRUSTERS];
-        let arms = [
-            (Vector3::z(), -Vector3::y()),
-            (Vector3::z(), Vector3::y()),
-            (Vector3::z(), Vector3::x()),
-            (Vector3::z(), -Vector3::x()),
-            (Vector3::x(), Vector3::y()),
-            (Vector3::x(), -Vector3::y()),
-        ];
-        for (slot, (position, direction)) in thrusters.iter_mut().zip(arms) {
-            *slot = Thruster { position, direction, force: 10.0 };
-        }
+        let thrusters = six_thruster_set(10.0);
         let set = ThrusterSetConfig { count: 6, thrusters, sample_time: 0.1, min_on_time: 0.002 };
         ThrustersConfig { set, pwpf, redundant: Some(set) }
     }
