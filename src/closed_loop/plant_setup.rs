@@ -11,6 +11,7 @@ use aocs_plant::PlantConfig;
 use aocs_plant::dynamics::{RigidBodyConfig, WheelConfig, from_scalar_last};
 use aocs_plant::environment::EngineConfig;
 use aocs_plant::environment::{Surface, TiltedDipoleConfig};
+use aocs_plant::error::PlantConfigError;
 use aocs_plant::orbit::{CentralBody, CowellConfig, Elements, Perturbations};
 use aocs_plant::plant::{MagneticFieldModel, PlantEngineConfig, ThrusterConfig, TorquerConfig};
 use aocs_plant::sensors::{
@@ -62,7 +63,12 @@ fn body(s: &Spacecraft) -> RigidBodyConfig {
     }
 }
 
-fn orbit(o: &edge::Orbit, mass: f64) -> Result<CowellConfig, String> {
+/// The orbit propagator's configuration for the elements and perturbations of `o` and
+/// the initial `mass` [kg].
+///
+/// # Errors
+/// Elements out of range.
+pub fn orbit(o: &edge::Orbit, mass: f64) -> Result<CowellConfig, PlantConfigError> {
     let body = CentralBody::SIDI;
     let elements = Elements::try_from_true_anomaly(
         o.semi_major_axis_m,
@@ -71,8 +77,7 @@ fn orbit(o: &edge::Orbit, mass: f64) -> Result<CowellConfig, String> {
         deg(o.raan_deg),
         deg(o.arg_perigee_deg),
         deg(o.true_anomaly_deg),
-    )
-    .map_err(|e| format!("orbit: {e}"))?;
+    )?;
     Ok(CowellConfig {
         body,
         perturbations: Perturbations { j2: o.j2, ..Perturbations::default() },
@@ -205,7 +210,8 @@ fn environment(s: &Scenario) -> aocs_plant::plant::EnvironmentConfig {
 pub fn plant_config(s: &Scenario, seed: u64) -> Result<PlantConfig, String> {
     let sc = &s.edge.spacecraft;
     let fsw_period = 1.0 / s.edge.sim.fsw_rate_hz;
-    let mut config = PlantConfig::new(body(sc), orbit(&s.edge.orbit, sc.mass_kg)?);
+    let orbit = orbit(&s.edge.orbit, sc.mass_kg).map_err(|e| format!("orbit: {e}"))?;
+    let mut config = PlantConfig::new(body(sc), orbit);
     config.environment = environment(s);
     config.thrusters = sc
         .thrusters

@@ -14,7 +14,7 @@
 use aocs::scenario::si::{arcsec, deg, rpm};
 use aocs_plant::PlantConfig;
 use aocs_plant::dynamics::{RigidBodyConfig, WheelConfig, from_scalar_last};
-use aocs_plant::orbit::{CentralBody, CowellConfig, Elements, Perturbations};
+use aocs_plant::orbit::CowellConfig;
 use aocs_plant::sensors::{RateGyroConfig, StarTrackerConfig, WheelTachometerConfig};
 use nalgebra::{Matrix3, Vector3};
 use serde::Deserialize;
@@ -144,9 +144,6 @@ fn identity() -> [f64; 4] {
     [0.0, 0.0, 0.0, 1.0]
 }
 
-/// Seconds per day, for the epoch [s/day].
-const DAY: f64 = 86_400.0;
-
 impl PlantSpec {
     fn body(&self) -> RigidBodyConfig {
         let wheels = self
@@ -168,24 +165,22 @@ impl PlantSpec {
         }
     }
 
+    /// The runner's orbit conversion (`plant_setup::orbit`) on these elements.
     fn orbit(&self) -> Result<CowellConfig, aocs_plant::error::PlantConfigError> {
         let o = &self.orbit;
-        let body = CentralBody::SIDI;
-        let elements = Elements::try_from_true_anomaly(
-            o.semi_major_axis_m,
-            o.eccentricity,
-            deg(o.inclination_deg),
-            deg(o.raan_deg),
-            deg(o.arg_perigee_deg),
-            deg(o.true_anomaly_deg),
-        )?;
-        Ok(CowellConfig {
-            body,
-            perturbations: Perturbations { j2: o.j2, ..Perturbations::default() },
-            epoch: o.epoch_j2000_day * DAY,
-            initial: elements.to_state(body.mu),
-            initial_mass: self.mass_kg,
-        })
+        let elements = aocs::scenario::edge::Orbit {
+            semi_major_axis_m: o.semi_major_axis_m,
+            eccentricity: o.eccentricity,
+            inclination_deg: o.inclination_deg,
+            raan_deg: o.raan_deg,
+            arg_perigee_deg: o.arg_perigee_deg,
+            true_anomaly_deg: o.true_anomaly_deg,
+            epoch_j2000_day: o.epoch_j2000_day,
+            gravity_gradient: o.gravity_gradient,
+            j2: o.j2,
+            ..aocs::scenario::edge::Orbit::default()
+        };
+        aocs::closed_loop::plant_setup::orbit(&elements, self.mass_kg)
     }
 
     /// The plant's SI configuration.
