@@ -24,7 +24,6 @@ use aocs_plant::{ActuatorInputs, Plant};
 use crate::record::Sample;
 use crate::run::{Outputs, RunError, Simulation};
 use crate::scenario::Scenario;
-use crate::scenario::edge::ThrusterBranch;
 use crate::scenario::fsw_config::fsw_config;
 use crate::scenario::si::{Overrides, Rates, TimedCommand, TimedFault};
 use bus::Bus;
@@ -70,7 +69,7 @@ impl ClosedLoop {
         let truth = crate::monte_carlo::truth(scenario);
         let config = plant_setup::plant_config(&truth, scenario.seed(overrides))?;
         let residual = plant_setup::residual_rod(&truth).map(|r| r.max_dipole);
-        let branches = scenario.edge.spacecraft.thrusters.iter().map(|t| fsw_branch(t.branch)).collect();
+        let branches = scenario.edge.spacecraft.thrusters.iter().map(|t| t.branch.into()).collect();
         let bus = Bus::new(&config, scenario.edge.spacecraft.torquers.len(), residual).with_thruster_branches(branches);
         let wheel_inertia = config.body.wheels.iter().map(|w| w.spin_inertia).collect();
         let thrusters = config.thrusters.iter().map(|t| (t.force, t.isp)).collect();
@@ -183,14 +182,6 @@ impl ClosedLoop {
     pub fn truth_error(&self) -> nalgebra::Vector3<f64> {
         let q_true = Quaternion { q: to_scalar_last(&self.plant.attitude()) };
         q_true.error_to(&self.last.telemetry.target).vector() * 2.0
-    }
-}
-
-/// The flight software's name for a scenario thruster branch.
-fn fsw_branch(b: ThrusterBranch) -> aocs_fsw::fsw::ThrusterBranch {
-    match b {
-        ThrusterBranch::Primary => aocs_fsw::fsw::ThrusterBranch::Primary,
-        ThrusterBranch::Redundant => aocs_fsw::fsw::ThrusterBranch::Redundant,
     }
 }
 

@@ -95,7 +95,7 @@ fn tachometer(wheel: usize, counts: f64) -> WheelTachometerConfig {
     WheelTachometerConfig { wheel, channel, ..base }
 }
 
-fn sensors(x: &Sensors, fsw_period: f64, counts_per_rev: &[f64]) -> aocs_plant::plant::SensorSuiteConfig {
+fn sensors(x: &Sensors, fsw_period: f64, wheels: &[edge::Wheel]) -> aocs_plant::plant::SensorSuiteConfig {
     let mut suite = aocs_plant::plant::SensorSuiteConfig::default();
     if let Some(g) = &x.gyro {
         suite.rate_gyros.push(RateGyroConfig {
@@ -148,7 +148,7 @@ fn sensors(x: &Sensors, fsw_period: f64, counts_per_rev: &[f64]) -> aocs_plant::
         let axis = ChannelConfig { noise: m.noise_nt * 1e-9, range: 65e-6, ..ChannelConfig::IDEAL };
         suite.magnetometers.push(MagnetometerConfig { axes: [axis; 3], ..MagnetometerConfig::default() });
     }
-    suite.tachometers = counts_per_rev.iter().enumerate().map(|(wheel, n)| tachometer(wheel, *n)).collect();
+    suite.tachometers = wheels.iter().enumerate().map(|(i, w)| tachometer(i, w.tachometer_counts_per_rev)).collect();
     suite
 }
 
@@ -231,8 +231,7 @@ pub fn plant_config(s: &Scenario, seed: u64) -> Result<PlantConfig, String> {
         .collect();
     config.engine = sc.engine.as_ref().map(engine);
     config.standard_gravity = STANDARD_GRAVITY_M_S2;
-    let counts: Vec<f64> = sc.wheels.iter().map(|w| w.tachometer_counts_per_rev).collect();
-    config.sensors = sensors(&sc.sensors, fsw_period, &counts);
+    config.sensors = sensors(&sc.sensors, fsw_period, &sc.wheels);
     config.seed = seed;
     Ok(config)
 }

@@ -2,7 +2,6 @@
 //! read, and what it estimated and commanded.
 
 use aocs_fsw::attitude::{EulerAngles, EulerSequence, Quaternion};
-use aocs_fsw::fsw::ThrusterBranch;
 use aocs_plant::dynamics::to_scalar_last;
 
 use super::ClosedLoop;
@@ -65,11 +64,7 @@ fn log_fsw(sim: &ClosedLoop, t: f64, out: &mut Outputs<'_>) -> Result<(), RunErr
             wheel_torque_nm: sim.inputs.wheel_torques.clone(),
             thruster_on_time_s: c.thruster_on_time.iter().take(sim.thrusters.len()).copied().collect(),
             dipole_am2: a3(&c.dipole).to_vec(),
-            thruster_branch: match c.thruster_branch {
-                ThrusterBranch::Primary => "primary",
-                ThrusterBranch::Redundant => "redundant",
-            }
-            .to_owned(),
+            thruster_branch: c.thruster_branch.name().to_owned(),
         },
     )?;
     let mode = sim.fsw.mode();

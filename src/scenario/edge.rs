@@ -191,6 +191,15 @@ pub enum ThrusterBranch {
     Redundant,
 }
 
+impl From<ThrusterBranch> for aocs_fsw::fsw::ThrusterBranch {
+    fn from(b: ThrusterBranch) -> Self {
+        match b {
+            ThrusterBranch::Primary => Self::Primary,
+            ThrusterBranch::Redundant => Self::Redundant,
+        }
+    }
+}
+
 fn default_isp_s() -> f64 {
     220.0
 }

@@ -6,7 +6,7 @@ use aocs_fsw::modes::ModeId;
 
 use super::Scenario;
 use super::consistency::steps_per_period;
-use super::edge::{CommandKind, FaultKind, Pass, SensorKind, ThrusterBranch};
+use super::edge::{CommandKind, FaultKind, Pass, SensorKind};
 
 /// Gravity of the specific-impulse definition, the same for the plant's propellant
 /// flow and the flight software's burn model [m/s²].
@@ -202,10 +202,9 @@ impl Scenario {
                         wheel: u8::try_from(e.wheel.unwrap_or(0)).unwrap_or(u8::MAX),
                         healthy: e.healthy.unwrap_or(true),
                     },
-                    CommandKind::SelectThrusterBranch => Telecommand::SelectThrusterBranch(match e.branch {
-                        Some(ThrusterBranch::Redundant) => aocs_fsw::fsw::ThrusterBranch::Redundant,
-                        _ => aocs_fsw::fsw::ThrusterBranch::Primary,
-                    }),
+                    CommandKind::SelectThrusterBranch => {
+                        Telecommand::SelectThrusterBranch(e.branch.unwrap_or_default().into())
+                    }
                     CommandKind::LoadBurn => Telecommand::LoadParameters {
                         activate_at: e.time_s,
                         table: ParameterTable::ApogeeBurn {

@@ -6,9 +6,7 @@
 
 use aocs_fsw::attitude::Quaternion;
 use aocs_fsw::capacity::MAX_WHEELS;
-use aocs_fsw::fsw::{
-    Commands, Fsw as RustFsw, FswConfig, StepOutput as RustStepOutput, Telecommand, Telemetry, ThrusterBranch,
-};
+use aocs_fsw::fsw::{Commands, Fsw as RustFsw, FswConfig, StepOutput as RustStepOutput, Telecommand, Telemetry};
 use aocs_fsw::modes::Fault;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -85,11 +83,7 @@ fn commands_dict<'py>(py: Python<'py>, c: &Commands, wheels: usize) -> PyResult<
     d.set_item("thruster_on_time", np1(py, &c.thruster_on_time))?;
     d.set_item("dipole", np3(py, &c.dipole))?;
     d.set_item("engine_on", c.engine_on)?;
-    let branch = match c.thruster_branch {
-        ThrusterBranch::Primary => "primary",
-        ThrusterBranch::Redundant => "redundant",
-    };
-    d.set_item("thruster_branch", branch)?;
+    d.set_item("thruster_branch", c.thruster_branch.name())?;
     Ok(d)
 }
 

@@ -37,6 +37,14 @@ pub enum ThrusterBranch {
 }
 
 impl ThrusterBranch {
+    /// The snake_case identifier used in telemetry (`primary`, `redundant`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Primary => "primary",
+            Self::Redundant => "redundant",
+        }
+    }
+
     /// 0 for the primary branch, 1 for the redundant one.
     pub const fn index(self) -> u8 {
         match self {

@@ -83,8 +83,7 @@ impl FaultResponse {
             recovery.estimator.reinitialise(q, Vector3::zeros());
             raise(detection(Fault::StarTrackerRejected, 0, t, after), &mut faults);
         }
-        let eclipse = self.eclipse;
-        self.dropout.step(&config.fdir.dropout, &config.fitted_sensors, &checked.status(), eclipse, now, |d| {
+        self.dropout.step(&config.fdir.dropout, &config.fitted_sensors, &checked.status(), self.eclipse, now, |d| {
             raise(detection(d.fault, 0, d.gap, d.allowed), &mut faults);
         });
         if let (Some(cfg), Some(w)) = (config.fdir.wheel_check, &config.wheels) {
