@@ -18,6 +18,7 @@ mod closed_loop_support;
 use aocs::fsw::Vector3;
 use aocs::fsw::attitude::Quaternion;
 use aocs::fsw::fsw::{FswConfig, Telecommand};
+use aocs::fsw::laws::LawChoice;
 use aocs::fsw::modes::ModeId;
 use aocs::fsw::slew::ThreeAxisTimeOptimalConfig;
 use aocs::plant::PlantConfig;
@@ -49,6 +50,9 @@ fn config() -> FswConfig {
         margin: 0.0,
         delay: 0.0,
     });
+    if let Some(slew) = c.sequence.rules_mut(ModeId::Slew) {
+        slew.profile.law = LawChoice::TimeOptimal;
+    }
     c.sequence.initial = ModeId::FinePointing;
     c
 }

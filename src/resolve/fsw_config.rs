@@ -3,15 +3,18 @@
 
 use aocs_fsw::Vector3;
 use aocs_fsw::actuation::{BdotConfig, WheelSaturation, WheelSetConfig};
+use aocs_fsw::attitude::EulerSequence;
 use aocs_fsw::capacity::{MAX_TRANSITIONS_PER_MODE, MAX_WHEELS};
-use aocs_fsw::estimation::MekfConfig;
+use aocs_fsw::estimation::{MekfConfig, RateEstimatorConfig};
 use aocs_fsw::fsw::{
-    EstimatorConfig, Fsw, FswConfig, InputLimits, PointingConfig, RateDampingConfig, SlewLimits, SunPointingConfig,
-    UnloadingConfig, WheelsConfig,
+    EstimatorConfig, Fsw, FswConfig, InputLimits, PointingConfig, ProfileParameters, RateDampingConfig, SlewLimits,
+    SunPointingConfig, UnloadingConfig, WheelsConfig,
 };
+use aocs_fsw::laws::{IntegralConfig, LawChoice};
 use aocs_fsw::modes::fdir::{DropoutConfig, FdirConfig, MonitorConfig};
 use aocs_fsw::modes::{
-    Fault, FaultFlags, Guard, ModeId, ModeRules, Sensor, SensorStatus, SequenceConfig, Timeout, Transition,
+    Actuation, AttitudeSource, Fault, FaultFlags, Guard, ModeId, ModeProfile, ModeRules, Sensor, SensorStatus,
+    SequenceConfig, Timeout, Transition,
 };
 use aocs_fsw::momentum::{MagneticUnloadingConfig, NullSpaceTarget, UnloadTriggerConfig};
 use aocs_fsw::slew::ThreeAxisTimeOptimalConfig;
@@ -125,7 +128,48 @@ fn mode_rules(path: &KeyPath, r: &edge_fsw::ModeRules) -> Result<ModeRules, Fail
         max_rate: r.max_rate_deg_s.map(deg),
         safe_on,
         fault_hold: r.fault_hold_s,
+        profile: profile(path, r)?,
     })
+}
+
+/// The methods of a `[[fsw.modes]]` entry.
+fn profile(path: &KeyPath, r: &edge_fsw::ModeRules) -> Result<ModeProfile, Failure> {
+    use edge_fsw::{Actuation as A, Law, Source};
+    let law = match (r.law, r.euler_sequence) {
+        (Law::EulerAngle, Some(s)) => LawChoice::EulerAngle(euler_sequence(s)),
+        (Law::EulerAngle, None) => {
+            return Err((path.key("euler_sequence"), "is required with law = \"euler_angle\"".to_owned()));
+        }
+        (_, Some(_)) => return Err((path.key("euler_sequence"), "applies only to law = \"euler_angle\"".to_owned())),
+        (Law::Quaternion, None) => LawChoice::Quaternion,
+        (Law::Dcm, None) => LawChoice::Dcm,
+        (Law::EulerAxis, None) => LawChoice::EulerAxis,
+        (Law::Pid, None) => LawChoice::Pid,
+        (Law::TimeOptimal, None) => LawChoice::TimeOptimal,
+    };
+    let source = match r.estimator {
+        Source::Mekf => AttitudeSource::Mekf,
+        Source::Gyroless => AttitudeSource::Gyroless,
+        Source::Direct => AttitudeSource::Direct,
+    };
+    let actuation = match r.actuation {
+        A::Auto => Actuation::Auto,
+        A::Wheels => Actuation::Wheels,
+        A::Thrusters => Actuation::Thrusters,
+    };
+    Ok(ModeProfile { law, source, actuation })
+}
+
+fn euler_sequence(s: edge_fsw::Sequence) -> EulerSequence {
+    use edge_fsw::Sequence as S;
+    match s {
+        S::S123 => EulerSequence::S123,
+        S::S132 => EulerSequence::S132,
+        S::S213 => EulerSequence::S213,
+        S::S231 => EulerSequence::S231,
+        S::S312 => EulerSequence::S312,
+        S::S321 => EulerSequence::S321,
+    }
 }
 
 /// The rules of the initial mode when `[fsw.modes]` lists none: it stays there, and
@@ -299,14 +343,16 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
         slew: SlewLimits {
             max_rate: deg(f.slew.max_rate_deg_s),
             max_acceleration: deg(f.slew.max_acceleration_deg_s2),
-            time_optimal: f.slew.time_optimal.then_some(ThreeAxisTimeOptimalConfig {
-                inertia: Vector3::new(j[0][0], j[1][1], j[2][2]),
-                torque_max: v3(f.pointing.torque_limit_nm),
-                wn: f.pointing.natural_frequency_rad_s,
-                zeta: f.pointing.damping,
-                margin: f.slew.time_optimal_margin,
-                delay: f.slew.time_optimal_delay_s,
-            }),
+            time_optimal: f.modes.iter().any(|m| m.law == edge_fsw::Law::TimeOptimal).then_some(
+                ThreeAxisTimeOptimalConfig {
+                    inertia: Vector3::new(j[0][0], j[1][1], j[2][2]),
+                    torque_max: v3(f.pointing.torque_limit_nm),
+                    wn: f.pointing.natural_frequency_rad_s,
+                    zeta: f.pointing.damping,
+                    margin: f.slew.time_optimal_margin,
+                    delay: f.slew.time_optimal_delay_s,
+                },
+            ),
         },
         initial_target: quaternion_321(f.initial_target_euler_deg.map(deg)),
         thrusters: fsw_mission::thrusters(s, period)?,
@@ -314,6 +360,10 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
         momentum_wheel: fsw_mission::momentum_wheel(s, period)?,
         spin: fsw_mission::spin(s, period)?,
         fdir: fdir(&f.fdir),
+        profile_parameters: ProfileParameters {
+            integral: IntegralConfig { zero: f.pid.integral_zero_rad_s, limit_fraction: f.pid.integral_limit_fraction },
+            rate_filter: RateEstimatorConfig { bandwidth: f.gyroless.bandwidth_rad_s, max_gap: f.gyroless.max_gap_s },
+        },
     };
     if config.unloading.is_some() && (config.wheels.is_none() || config.max_dipole.is_none()) {
         return Err((at("fsw.unloading"), "needs three or more spacecraft.wheels and spacecraft.torquers".to_owned()));
@@ -329,7 +379,10 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
 ///
 /// # Errors
 /// A configuration the flight software rejects.
-pub fn build(config: FswConfig) -> Result<Fsw, Failure> {
+pub fn build(config: FswConfig, s: &ScenarioFile) -> Result<Fsw, Failure> {
+    if let Some(failure) = profile_failure(&config, s) {
+        return Err(failure);
+    }
     Fsw::try_new(config).map_err(|e| match e.parameter {
         "sequence.safe_reachable" => (
             at("fsw.modes"),
@@ -338,5 +391,33 @@ pub fn build(config: FswConfig) -> Result<Fsw, Failure> {
                 .to_owned(),
         ),
         _ => (at("fsw"), format!("is rejected by the flight software: {} {}", e.parameter, e.problem.describe())),
+    })
+}
+
+/// The first `[[fsw.modes]]` entry whose profile the spacecraft cannot fly, at the key
+/// concerned, saying what it needs.
+fn profile_failure(config: &FswConfig, s: &ScenarioFile) -> Option<Failure> {
+    s.fsw.modes.iter().enumerate().find_map(|(i, r)| {
+        let mode = ModeId::from_name(&r.mode)?;
+        let e = config.check_profile(mode).err()?;
+        let path = at("fsw.modes").index(i);
+        Some(match e.parameter {
+            "profile.law" => (
+                path.key("law"),
+                format!(
+                    "\"{}\" does not fly in {}: the laws are for the three-axis modes",
+                    config.sequence.rules(mode).profile.law.name(),
+                    r.mode
+                ),
+            ),
+            "profile.source" => {
+                (path.key("estimator"), "needs a spacecraft.sensors.star_tracker (and direct a gyro too)".to_owned())
+            }
+            "profile.actuation" => (
+                path.key("actuation"),
+                format!("needs the actuators it names on the spacecraft and a three-axis mode, not {}", r.mode),
+            ),
+            other => (path.key("law"), format!("is rejected by the flight software: {other} {}", e.problem.describe())),
+        })
     })
 }

@@ -156,7 +156,7 @@ pub fn resolve(scenario: &Scenario, overrides: &Overrides) -> Result<Resolved, S
         let message = format!("must be at most {MAX_DURATION_S} s (10 years), got {:?}", variant.duration);
         return Err(duration_error(scenario, index.as_ref(), overrides, message));
     }
-    let fsw = fsw_config::build(fsw_config::fsw_config(edge).map_err(at)?).map_err(at)?;
+    let fsw = fsw_config::build(fsw_config::fsw_config(edge).map_err(at)?, edge).map_err(at)?;
     FSW_CONSTRUCTIONS.fetch_add(1, Ordering::Relaxed);
     let built = truth::truth(edge);
     let seed = overrides.seed.unwrap_or(edge.sim.seed);

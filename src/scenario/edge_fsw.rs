@@ -32,9 +32,15 @@ pub struct Fsw {
     /// Sun acquisition, sun pointing and safe mode.
     #[serde(default)]
     pub sun_pointing: SunPointing,
-    /// Slews: profiled eigen-axis, or time-optimal per axis.
+    /// Slews: profiled eigen-axis limits, and the time-optimal law's parameters.
     #[serde(default)]
     pub slew: Slew,
+    /// The integral action of modes flying the `pid` law.
+    #[serde(default)]
+    pub pid: Pid,
+    /// The rate estimator of modes flying the `gyroless` source.
+    #[serde(default)]
+    pub gyroless: Gyroless,
     /// Wheel management (3 or more `spacecraft.wheels`).
     #[serde(default)]
     pub wheels: Wheels,
@@ -76,6 +82,8 @@ impl Default for Fsw {
             rate_damping: RateDamping::default(),
             sun_pointing: SunPointing::default(),
             slew: Slew::default(),
+            pid: Pid::default(),
+            gyroless: Gyroless::default(),
             wheels: Wheels::default(),
             unloading: None,
             thrusters: None,
@@ -207,10 +215,6 @@ pub struct Slew {
     /// Eigen-axis acceleration limit [deg/s²].
     #[schemars(extend("x-unit" = "deg/s²"), transform = gt(0.0))]
     pub max_acceleration_deg_s2: f64,
-    /// Fly the per-axis quasi-time-optimal law (Sidi §7.6) instead of the profile, with
-    /// the pointing gains' ωn and ξ in the linear range and the pointing torque limit as
-    /// T_max.
-    pub time_optimal: bool,
     /// Margin factor p of the switching curve (Eq. 7.6.23) [-].
     #[schemars(extend("x-unit" = "-"), transform = half_open(-1.0, 1.0))]
     pub time_optimal_margin: f64,
@@ -222,7 +226,6 @@ pub struct Slew {
 defaults!(Slew {
     max_rate_deg_s: 1.0,
     max_acceleration_deg_s2: 0.05,
-    time_optimal: false,
     time_optimal_margin: 0.0,
     time_optimal_delay_s: 0.0,
 });
@@ -310,7 +313,116 @@ pub struct ModeRules {
     #[serde(default)]
     #[schemars(extend("x-unit" = "s"), transform = ge(0.0))]
     pub fault_hold_s: f64,
+    /// Attitude law of a three-axis mode (Sidi §7.2, §7.6).
+    #[serde(default)]
+    pub law: Law,
+    /// Rotation sequence of the `euler_angle` law, axes in the order applied (required
+    /// with it).
+    #[serde(default)]
+    pub euler_sequence: Option<Sequence>,
+    /// Where the mode's attitude and rate come from.
+    #[serde(default)]
+    pub estimator: Source,
+    /// Actuators of a three-axis mode's torque.
+    #[serde(default)]
+    pub actuation: Actuation,
 }
+
+/// An attitude law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Law {
+    /// Quaternion error law (Eq. 7.2.15).
+    #[default]
+    Quaternion,
+    /// Euler-angle error law (Eq. 7.2.2) in `euler_sequence`, relative to the target.
+    EulerAngle,
+    /// Direction-cosine error-matrix law (Eq. 7.2.10).
+    Dcm,
+    /// Euler-axis law (Eq. 7.2.12).
+    EulerAxis,
+    /// The quaternion law with integral action (`[fsw.pid]`, Eq. 5.2.1).
+    Pid,
+    /// Per-axis quasi-time-optimal law (§7.6; `[fsw.slew]` margin and delay).
+    TimeOptimal,
+}
+
+/// An Euler rotation sequence, axes in the order applied (1 = X, 2 = Y, 3 = Z).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+pub enum Sequence {
+    /// X, Y, Z.
+    #[serde(rename = "123")]
+    S123,
+    /// X, Z, Y.
+    #[serde(rename = "132")]
+    S132,
+    /// Y, X, Z (the §7.2.5 comparison).
+    #[serde(rename = "213")]
+    S213,
+    /// Y, Z, X.
+    #[serde(rename = "231")]
+    S231,
+    /// Z, X, Y.
+    #[serde(rename = "312")]
+    S312,
+    /// Z, Y, X (yaw, pitch, roll).
+    #[serde(rename = "321")]
+    S321,
+}
+
+/// An attitude and rate source.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Source {
+    /// The MEKF on the gyros and the attitude sensors.
+    #[default]
+    Mekf,
+    /// The star tracker and the rate estimated from it (Sidi §7.2.6, `[fsw.gyroless]`).
+    Gyroless,
+    /// The star tracker and the gyro as measured.
+    Direct,
+}
+
+/// The actuators of a three-axis torque.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Actuation {
+    /// The reaction wheels when fitted, else the thrusters.
+    #[default]
+    Auto,
+    /// The reaction wheels (Sidi §7.3.4).
+    Wheels,
+    /// The thrusters through `[fsw.thrusters]`' modulator (Sidi §9.3).
+    Thrusters,
+}
+
+/// `[fsw.pid]`: the integral action of the `pid` law.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct Pid {
+    /// Zero of the PI network `K (1 + ω_z/s)`, below the crossover [rad/s].
+    #[schemars(extend("x-unit" = "rad/s"), transform = gt(0.0))]
+    pub integral_zero_rad_s: f64,
+    /// Bound on each axis' integral torque, fraction of the torque limit [-].
+    #[schemars(extend("x-unit" = "-"), transform = closed(0.0, 1.0))]
+    pub integral_limit_fraction: f64,
+}
+
+defaults!(Pid { integral_zero_rad_s: 0.01, integral_limit_fraction: 0.5 });
+
+/// `[fsw.gyroless]`: the rate estimator of the `gyroless` source (Sidi §7.2.6).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct Gyroless {
+    /// Bandwidth of the two-stage noise filter [rad/s].
+    #[schemars(extend("x-unit" = "rad/s"), transform = gt(0.0))]
+    pub bandwidth_rad_s: f64,
+    /// Longest star-tracker gap before the estimate restarts \[s\].
+    #[schemars(extend("x-unit" = "s"), transform = gt(0.0))]
+    pub max_gap_s: f64,
+}
+
+defaults!(Gyroless { bandwidth_rad_s: 1.0, max_gap_s: 1.0 });
 
 /// A guard kind.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]

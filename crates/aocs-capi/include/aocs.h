@@ -15,7 +15,7 @@
  * Version of the binary interface: raised whenever a struct layout, a constant or a
  * function signature changes. Compare it with `aocs_abi_version()` at start-up.
  */
-#define AOCS_ABI_VERSION 1
+#define AOCS_ABI_VERSION 2
 
 /**
  * Width of `aocs_real` in bits (64: `double`).
@@ -79,7 +79,7 @@
 /**
  * `sizeof(aocs_fsw_config)` on every target (only fixed-width integers and `double`).
  */
-#define AOCS_SIZEOF_FSW_CONFIG 9600
+#define AOCS_SIZEOF_FSW_CONFIG 9784
 
 /**
  * `sizeof(aocs_sensor_frame)`.
@@ -216,6 +216,44 @@ typedef struct aocs_timeout {
 } aocs_timeout;
 
 /**
+ * An attitude law (`aocs_mode_profile.law`).
+ */
+typedef uint8_t aocs_law;
+
+/**
+ * An attitude and rate source (`aocs_mode_profile.source`).
+ */
+typedef uint8_t aocs_attitude_source;
+
+/**
+ * The actuators of a three-axis torque (`aocs_mode_profile.actuation`).
+ */
+typedef uint8_t aocs_actuation;
+
+/**
+ * The methods one mode flies; all zero is the default profile.
+ */
+typedef struct aocs_mode_profile {
+  /**
+   * `AOCS_LAW_X`.
+   */
+  aocs_law law;
+  /**
+   * Rotation sequence of `AOCS_LAW_EULER_ANGLE`: 0..5 for 123, 132, 213, 231, 312, 321
+   * (ignored by the other laws).
+   */
+  uint8_t euler_sequence;
+  /**
+   * `AOCS_SOURCE_X`.
+   */
+  aocs_attitude_source source;
+  /**
+   * `AOCS_ACTUATION_X`.
+   */
+  aocs_actuation actuation;
+} aocs_mode_profile;
+
+/**
  * The rules of one mode.
  */
 typedef struct aocs_mode_rules {
@@ -264,6 +302,10 @@ typedef struct aocs_mode_rules {
    * Persistence of a fault (or limit violation) before the fallback [s].
    */
   aocs_real fault_hold;
+  /**
+   * The methods the mode flies (all zero: the default profile).
+   */
+  struct aocs_mode_profile profile;
 } aocs_mode_rules;
 
 /**
@@ -1190,6 +1232,28 @@ typedef struct aocs_fdir_config {
 } aocs_fdir_config;
 
 /**
+ * Parameters of the methods the profiles choose.
+ */
+typedef struct aocs_profile_parameters {
+  /**
+   * Zero of the PI network of `AOCS_LAW_PID`, `K_i = K ω_z` [rad/s].
+   */
+  aocs_real integral_zero;
+  /**
+   * Bound on each axis' integral torque, fraction of the torque limit, in (0, 1].
+   */
+  aocs_real integral_limit_fraction;
+  /**
+   * Bandwidth of the `AOCS_SOURCE_GYROLESS` rate filter [rad/s].
+   */
+  aocs_real rate_filter_bandwidth;
+  /**
+   * Longest star-tracker gap before that filter restarts [s].
+   */
+  aocs_real rate_filter_max_gap;
+} aocs_profile_parameters;
+
+/**
  * Everything `aocs_fsw_init` needs (the Rust `FswConfig`), checked once there.
  */
 typedef struct aocs_fsw_config {
@@ -1298,6 +1362,10 @@ typedef struct aocs_fsw_config {
    * Fault detectors.
    */
   struct aocs_fdir_config fdir;
+  /**
+   * Parameters of the laws and sources the modes' profiles choose.
+   */
+  struct aocs_profile_parameters profile_parameters;
 } aocs_fsw_config;
 
 /**
@@ -2335,6 +2403,66 @@ typedef struct aocs_step_output {
  * away in ψ.
  */
 #define AOCS_PAIR_CYCLE_THREE_ROTATION 3
+
+/**
+ * Quaternion error law (Eq. 7.2.15), the default.
+ */
+#define AOCS_LAW_QUATERNION 0
+
+/**
+ * Euler-angle error law (Eq. 7.2.2) in `aocs_mode_profile.euler_sequence`.
+ */
+#define AOCS_LAW_EULER_ANGLE 1
+
+/**
+ * Direction-cosine error-matrix law (Eq. 7.2.10).
+ */
+#define AOCS_LAW_DCM 2
+
+/**
+ * Euler-axis law (Eq. 7.2.12).
+ */
+#define AOCS_LAW_EULER_AXIS 3
+
+/**
+ * The quaternion law with integral action (Eq. 5.2.1).
+ */
+#define AOCS_LAW_PID 4
+
+/**
+ * Per-axis quasi-time-optimal law (§7.6; needs `slew.time_optimal`).
+ */
+#define AOCS_LAW_TIME_OPTIMAL 5
+
+/**
+ * The MEKF on the gyros and attitude sensors, the default.
+ */
+#define AOCS_SOURCE_MEKF 0
+
+/**
+ * The star tracker and the rate estimated from it (§7.2.6).
+ */
+#define AOCS_SOURCE_GYROLESS 1
+
+/**
+ * The star tracker and the gyro as measured.
+ */
+#define AOCS_SOURCE_DIRECT 2
+
+/**
+ * The reaction wheels when fitted, else the thrusters, the default.
+ */
+#define AOCS_ACTUATION_AUTO 0
+
+/**
+ * The reaction wheels.
+ */
+#define AOCS_ACTUATION_WHEELS 1
+
+/**
+ * The thrusters.
+ */
+#define AOCS_ACTUATION_THRUSTERS 2
 
 /**
  * Attitude error below `attitude` [rad] and rate below `rate` [rad/s].

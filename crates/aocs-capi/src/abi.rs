@@ -13,7 +13,7 @@ pub type aocs_real = f64;
 
 /// Version of the binary interface: raised whenever a struct layout, a constant or a
 /// function signature changes. Compare it with `aocs_abi_version()` at start-up.
-pub const AOCS_ABI_VERSION: u32 = 1;
+pub const AOCS_ABI_VERSION: u32 = 2;
 /// Width of `aocs_real` in bits (64: `double`).
 pub const AOCS_REAL_BITS: u32 = 64;
 
@@ -44,7 +44,7 @@ pub const AOCS_FSW_STORAGE_BYTES: usize = 32768;
 pub const AOCS_FSW_STORAGE_ALIGN: usize = 8;
 
 /// `sizeof(aocs_fsw_config)` on every target (only fixed-width integers and `double`).
-pub const AOCS_SIZEOF_FSW_CONFIG: usize = 9600;
+pub const AOCS_SIZEOF_FSW_CONFIG: usize = 9784;
 /// `sizeof(aocs_sensor_frame)`.
 pub const AOCS_SIZEOF_SENSOR_FRAME: usize = 400;
 /// `sizeof(aocs_telecommand)`.

@@ -17,6 +17,7 @@
 use crate::abi::{AOCS_MAX_WHEELS, aocs_real};
 use crate::convert::{byte, c3, count, flag, index, optional, out_of_range, present, quat, v3};
 use crate::mission::{aocs_engine_config, aocs_momentum_wheel_config, aocs_spin_config, aocs_thrusters_config};
+use crate::profile::aocs_profile_parameters;
 use crate::sequence::aocs_sequence_config;
 use aocs_fsw::actuation::{BdotConfig, WheelSaturation, WheelSetConfig};
 use aocs_fsw::estimation::MekfConfig;
@@ -87,6 +88,8 @@ pub struct aocs_fsw_config {
     pub spin: aocs_spin_config,
     /// Fault detectors.
     pub fdir: aocs_fdir_config,
+    /// Parameters of the laws and sources the modes' profiles choose.
+    pub profile_parameters: aocs_profile_parameters,
 }
 
 /// Plausibility limits of the input checks.
@@ -443,6 +446,7 @@ impl TryFrom<&aocs_fsw_config> for FswConfig {
             momentum_wheel: flag(c.has_momentum_wheel).then(|| (&c.momentum_wheel).into()),
             spin: optional(c.has_spin, &c.spin, |s| s.try_into())?,
             fdir: fdir(&c.fdir),
+            profile_parameters: (&c.profile_parameters).into(),
         })
     }
 }
@@ -505,6 +509,7 @@ impl From<&FswConfig> for aocs_fsw_config {
             has_spin,
             spin,
             fdir: fdir_c(&c.fdir),
+            profile_parameters: (&c.profile_parameters).into(),
         }
     }
 }

@@ -61,6 +61,7 @@ mod frame;
 mod ids;
 mod mission;
 mod output;
+mod profile;
 mod sequence;
 mod status;
 
@@ -71,6 +72,7 @@ pub use frame::*;
 pub use ids::*;
 pub use mission::*;
 pub use output::*;
+pub use profile::*;
 pub use sequence::*;
 pub use status::*;
 

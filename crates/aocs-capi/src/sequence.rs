@@ -8,6 +8,7 @@ use crate::ids::{
     AOCS_FAULT_COUNT, AOCS_SENSOR_COARSE_SUN, AOCS_SENSOR_EARTH, AOCS_SENSOR_GYRO, AOCS_SENSOR_MAGNETOMETER,
     AOCS_SENSOR_STAR_TRACKER, AOCS_SENSOR_SUN, aocs_mode, aocs_sensor,
 };
+use crate::profile::aocs_mode_profile;
 use aocs_fsw::modes::{FaultFlags, Guard, ModeRules, Sensor, SequenceConfig, Timeout, Transition};
 use aocs_fsw::{ConfigError, ModeId};
 
@@ -99,6 +100,8 @@ pub struct aocs_mode_rules {
     pub safe_on: u32,
     /// Persistence of a fault (or limit violation) before the fallback \[s\].
     pub fault_hold: aocs_real,
+    /// The methods the mode flies (all zero: the default profile).
+    pub profile: aocs_mode_profile,
 }
 
 /// A mission sequence: the initial mode and the rules of every mode.
@@ -156,6 +159,7 @@ fn mode_rules(r: &aocs_mode_rules) -> Result<ModeRules, ConfigError> {
         max_rate: flag(r.has_max_rate).then_some(r.max_rate),
         safe_on: FaultFlags(r.safe_on),
         fault_hold: r.fault_hold,
+        profile: (&r.profile).try_into()?,
     })
 }
 
@@ -181,6 +185,7 @@ fn mode_rules_c(r: &ModeRules) -> aocs_mode_rules {
         max_rate,
         safe_on: r.safe_on.0,
         fault_hold: r.fault_hold,
+        profile: (&r.profile).into(),
     }
 }
 

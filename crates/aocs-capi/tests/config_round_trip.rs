@@ -12,8 +12,12 @@
 )] // tests may panic
 
 use ::aocs_fsw::actuation::WheelSaturation;
+use ::aocs_fsw::attitude::EulerSequence;
+use ::aocs_fsw::laws::LawChoice;
 use ::aocs_fsw::modes::fdir::MonitorConfig;
-use ::aocs_fsw::modes::{Fault, FaultFlags, Guard, ModeRules, Sensor, Timeout, Transition};
+use ::aocs_fsw::modes::{
+    Actuation, AttitudeSource, Fault, FaultFlags, Guard, ModeProfile, ModeRules, Sensor, Timeout, Transition,
+};
 use ::aocs_fsw::momentum::NullSpaceTarget;
 use ::aocs_fsw::slew::ThreeAxisTimeOptimalConfig;
 use ::aocs_fsw::spin::anc::AncAxes;
@@ -91,7 +95,17 @@ fn variants() -> Vec<(&'static str, FswConfig)> {
         max_rate: None,
         safe_on,
         fault_hold: 2.5,
+        // Every field of the profile away from its default.
+        profile: ModeProfile {
+            law: LawChoice::EulerAngle(EulerSequence::S312),
+            source: AttitudeSource::Gyroless,
+            actuation: Actuation::Thrusters,
+        },
     };
+    c.profile_parameters.integral.zero = 0.02;
+    c.profile_parameters.integral.limit_fraction = 0.25;
+    c.profile_parameters.rate_filter.bandwidth = 2.0;
+    c.profile_parameters.rate_filter.max_gap = 0.5;
     c.sequence.rules[ModeId::Denutation.index()] =
         ModeRules { transitions: [t(guards[3]), t(guards[4]), t(guards[5]), t(guards[6])], ..ModeRules::default() };
     c.sequence.rules[ModeId::SpinDeltaV.index()] = ModeRules {

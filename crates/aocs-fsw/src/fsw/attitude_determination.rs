@@ -1,12 +1,15 @@
 //! Attitude determination as the modes use it: the MEKF, initialised from the star
 //! tracker or a TRIAD fix (sun and magnetometer, or sun and earth sensor), propagated
-//! on the gyros and updated with whatever attitude sensors are valid this cycle.
+//! on the gyros and updated with whatever attitude sensors are valid this cycle; and
+//! the sensor-only sources a mode may fly instead ([`AttitudeSource`]): the star
+//! tracker with the rate of Sidi §7.2.6, or the star tracker and gyro as they come.
 
 use super::{CheckedFrame, EstimatorConfig};
 use crate::Vector3;
-use crate::attitude::{Quaternion, rate_between};
+use crate::attitude::{Quaternion, propagate, rate_between};
 use crate::error::ConfigError;
-use crate::estimation::{Mekf, Update, nadir_from_angles, triad};
+use crate::estimation::{Mekf, RateEstimator, RateEstimatorConfig, RateStatus, Update, nadir_from_angles, triad};
+use crate::modes::AttitudeSource;
 
 /// Which sensors were used this cycle (for telemetry).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -33,6 +36,24 @@ pub struct AttitudeDetermination {
     initialised: bool,
     rate: Vector3,
     last_star_tracker: Option<Quaternion>,
+    /// The source the current mode flies.
+    source: AttitudeSource,
+    /// The sensor-only estimate (star-tracker attitude propagated between samples).
+    sensed: Option<SensedState>,
+    /// Time of the last valid star-tracker sample \[s\].
+    tracker_time: Option<f64>,
+    /// The §7.2.6 rate filter, when a mode flies [`AttitudeSource::Gyroless`].
+    rate_filter: Option<RateEstimator>,
+}
+
+/// Attitude and rate straight from the sensors.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SensedState {
+    attitude: Quaternion,
+    /// The gyro's rate as measured [rad/s].
+    gyro: Vector3,
+    /// The rate differentiated from the star tracker (Sidi Eq. 7.2.20, filtered) [rad/s].
+    differentiated: Vector3,
 }
 
 impl AttitudeDetermination {
@@ -40,29 +61,53 @@ impl AttitudeDetermination {
     ///
     /// # Errors
     /// See [`Mekf::try_new`].
-    pub fn try_new(config: EstimatorConfig) -> Result<Self, ConfigError> {
+    /// # Errors
+    /// See [`Mekf::try_new`] and [`RateEstimator::try_new`] (the rate filter is built
+    /// when `rate_filter` is given: some mode flies [`AttitudeSource::Gyroless`]).
+    pub fn try_new(config: EstimatorConfig, rate_filter: Option<RateEstimatorConfig>) -> Result<Self, ConfigError> {
         Ok(Self {
             filter: Mekf::try_new(config.mekf)?,
             config,
             initialised: false,
             rate: Vector3::zeros(),
             last_star_tracker: None,
+            source: AttitudeSource::Mekf,
+            sensed: None,
+            tracker_time: None,
+            rate_filter: rate_filter.map(RateEstimator::try_new).transpose()?,
         })
     }
 
-    /// Whether an absolute attitude fix has initialised the filter.
+    /// Selects the source the mode entered flies.
+    pub fn select(&mut self, source: AttitudeSource) {
+        self.source = source;
+    }
+
+    /// Whether the source has an absolute attitude (the filter initialised by a fix, or
+    /// a star-tracker sample seen).
     pub const fn initialised(&self) -> bool {
-        self.initialised
+        match self.source {
+            AttitudeSource::Mekf => self.initialised,
+            AttitudeSource::Gyroless | AttitudeSource::Direct => self.sensed.is_some(),
+        }
     }
 
     /// Estimated attitude, inertial -> body.
-    pub const fn attitude(&self) -> Quaternion {
-        self.filter.attitude()
+    pub fn attitude(&self) -> Quaternion {
+        match (self.source, &self.sensed) {
+            (AttitudeSource::Gyroless | AttitudeSource::Direct, Some(s)) => s.attitude,
+            _ => self.filter.attitude(),
+        }
     }
 
-    /// Bias-corrected inertial body rate [rad/s] (the last good gyro sample).
-    pub const fn rate(&self) -> Vector3 {
-        self.rate
+    /// Inertial body rate [rad/s]: the filter's bias-corrected gyro (the last good
+    /// sample), the differentiated star tracker, or the gyro as measured.
+    pub fn rate(&self) -> Vector3 {
+        match (self.source, &self.sensed) {
+            (AttitudeSource::Gyroless, Some(s)) => s.differentiated,
+            (AttitudeSource::Direct, Some(s)) => s.gyro,
+            _ => self.rate,
+        }
     }
 
     /// The filter (bias, covariance).
@@ -95,11 +140,49 @@ impl AttitudeDetermination {
         }
         self.last_star_tracker = tracker;
         self.filter.propagate(&(self.rate + self.filter.bias()), checked.dt);
+        self.sense(checked);
         if !self.initialised {
             self.initialise(checked);
             return UpdatesUsed::default();
         }
         self.update(checked)
+    }
+
+    /// The sensor-only state: a valid star-tracker sample replaces the attitude, which
+    /// is otherwise propagated on the source's rate; the differentiated rate passes the
+    /// §7.2.6 filter on every sample.
+    fn sense(&mut self, checked: &CheckedFrame) {
+        let f = &checked.frame;
+        let differentiated = match (self.rate_filter.as_mut(), f.star_tracker.valid) {
+            (Some(r), true) => {
+                let dt = self.tracker_time.map_or(0.0, |t| f.time - t);
+                Some(r.step(&f.star_tracker.value, dt))
+            }
+            _ => None,
+        };
+        if f.star_tracker.valid {
+            self.tracker_time = Some(f.time);
+        }
+        let Some(s) = self.sensed.as_mut() else {
+            if f.star_tracker.valid {
+                let gyro = if f.gyro.valid { f.gyro.value } else { Vector3::zeros() };
+                self.sensed =
+                    Some(SensedState { attitude: f.star_tracker.value, gyro, differentiated: Vector3::zeros() });
+            }
+            return;
+        };
+        if f.gyro.valid {
+            s.gyro = f.gyro.value;
+        }
+        if let Some(e) = differentiated.filter(|e| e.status == RateStatus::Valid) {
+            s.differentiated = e.rate;
+        }
+        s.attitude = if f.star_tracker.valid {
+            f.star_tracker.value
+        } else {
+            let rate = if self.source == AttitudeSource::Direct { s.gyro } else { s.differentiated };
+            propagate(&s.attitude, &rate, checked.dt)
+        };
     }
 
     fn initialise(&mut self, checked: &CheckedFrame) {

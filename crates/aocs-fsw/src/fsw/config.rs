@@ -1,6 +1,7 @@
 //! The configuration of the whole flight software, validated once by `Fsw::try_new`.
 
 use super::InputLimits;
+use super::executive::pointing_law;
 use super::mission_config::validate_mission;
 pub use super::mission_config::{EngineConfig, MomentumWheelConfig, PrecessionSetup, SpinConfig, ThrustersConfig};
 use crate::Vector3;
@@ -8,9 +9,11 @@ use crate::actuation::{BdotConfig, WheelSaturation, WheelSetConfig};
 use crate::attitude::Quaternion;
 use crate::capacity::MAX_WHEELS;
 use crate::error::{ConfigError, Problem, positive, positive3};
-use crate::estimation::MekfConfig;
+use crate::estimation::{MekfConfig, RateEstimatorConfig};
+use crate::laws::IntegralConfig;
+use crate::laws::LawChoice;
 use crate::modes::fdir::FdirConfig;
-use crate::modes::{SensorStatus, SequenceConfig};
+use crate::modes::{Actuation, AttitudeSource, Controller, ModeBehaviour, ModeId, SensorStatus, SequenceConfig};
 use crate::momentum::{MagneticUnloadingConfig, NullSpaceConfig, NullSpaceTarget, UnloadTriggerConfig};
 use crate::slew::ThreeAxisTimeOptimalConfig;
 
@@ -160,6 +163,24 @@ pub struct SlewLimits {
     pub time_optimal: Option<ThreeAxisTimeOptimalConfig>,
 }
 
+/// Parameters of the methods a mode's profile may choose (`modes::ModeProfile`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ProfileParameters {
+    /// Integral action of the `pid` law.
+    pub integral: IntegralConfig,
+    /// Rate filter of the `gyroless` source (Sidi §7.2.6).
+    pub rate_filter: RateEstimatorConfig,
+}
+
+impl Default for ProfileParameters {
+    /// [`IntegralConfig::default`]; a 1 rad/s rate filter (ten times the default
+    /// pointing bandwidth) restarting after a 1 s star-tracker gap.
+    fn default() -> Self {
+        Self { integral: IntegralConfig::default(), rate_filter: RateEstimatorConfig { bandwidth: 1.0, max_gap: 1.0 } }
+    }
+}
+
 /// Everything `Fsw::try_new` needs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -203,6 +224,9 @@ pub struct FswConfig {
     /// Fault detectors (gyro, dropouts, wheels, star-tracker re-acquisition); the wheel
     /// check is inactive without wheels.
     pub fdir: FdirConfig,
+    /// Parameters of the laws and sources the modes' profiles choose.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub profile_parameters: ProfileParameters,
 }
 
 impl Default for FswConfig {
@@ -261,6 +285,7 @@ impl Default for FswConfig {
             momentum_wheel: None,
             spin: None,
             fdir: FdirConfig::default(),
+            profile_parameters: ProfileParameters::default(),
         }
     }
 }
@@ -303,5 +328,44 @@ impl FswConfig {
             self.spin.as_ref(),
         )?;
         self.fdir.validate()
+    }
+
+    /// What the profile of `mode` needs: a law other than the quaternion law, or a
+    /// chosen actuation, only where a three-axis law flies; the time-optimal law its
+    /// parameters (`slew.time_optimal`); a sensor-only source a star tracker (and the
+    /// `direct` source a gyro); the actuation its actuators. The law's own checks run
+    /// here too.
+    ///
+    /// # Errors
+    /// `profile.law`, `profile.source` or `profile.actuation` [`Problem::Unsupported`],
+    /// or the law's parameter.
+    pub fn check_profile(&self, mode: ModeId) -> Result<(), ConfigError> {
+        let profile = self.sequence.rules(mode).profile;
+        let three_axis = matches!(ModeBehaviour::of(mode).controller, Controller::ThreeAxis | Controller::WheelRunUp);
+        let fitted = self.fitted_sensors;
+        let law_ok = match profile.law {
+            LawChoice::Quaternion => true,
+            LawChoice::TimeOptimal => three_axis && self.slew.time_optimal.is_some(),
+            _ => three_axis,
+        };
+        if !law_ok {
+            return Err(ConfigError::new("profile.law", Problem::Unsupported));
+        }
+        let p = self.pointing;
+        pointing_law(self, profile.law, p.natural_frequency, p.damping)?;
+        let source_ok = match profile.source {
+            AttitudeSource::Mekf => true,
+            AttitudeSource::Gyroless => fitted.star_tracker,
+            AttitudeSource::Direct => fitted.star_tracker && fitted.gyro,
+        };
+        if !source_ok {
+            return Err(ConfigError::new("profile.source", Problem::Unsupported));
+        }
+        let actuation_ok = match profile.actuation {
+            Actuation::Auto => true,
+            Actuation::Wheels => three_axis && self.wheels.is_some(),
+            Actuation::Thrusters => three_axis && self.thrusters.is_some(),
+        };
+        if actuation_ok { Ok(()) } else { Err(ConfigError::new("profile.actuation", Problem::Unsupported)) }
     }
 }

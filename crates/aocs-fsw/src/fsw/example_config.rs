@@ -11,7 +11,9 @@ use crate::actuation::{BdotConfig, WheelSetConfig};
 use crate::attitude::Quaternion;
 use crate::capacity::MAX_WHEELS;
 use crate::modes::fdir::{DropoutConfig, FdirConfig, MonitorConfig};
-use crate::modes::{Fault, FaultFlags, Guard, ModeId, ModeRules, SensorStatus, SequenceConfig, Timeout, Transition};
+use crate::modes::{
+    Fault, FaultFlags, Guard, ModeId, ModeProfile, ModeRules, SensorStatus, SequenceConfig, Timeout, Transition,
+};
 use crate::momentum::{MagneticUnloadingConfig, NullSpaceTarget, UnloadTriggerConfig};
 
 const DEG: f64 = core::f64::consts::PI / 180.0;
@@ -100,6 +102,7 @@ impl FswConfig {
                 },
                 reacquire_after: Some(10.0),
             },
+            profile_parameters: super::ProfileParameters::default(),
         }
     }
 }
@@ -114,6 +117,7 @@ fn rules(transitions: [Option<Transition>; 4], timeout: Option<Timeout>, safe_on
         max_rate: Some(10.0 * DEG),
         safe_on,
         fault_hold: 600.0,
+        profile: ModeProfile::default(),
     }
 }
 

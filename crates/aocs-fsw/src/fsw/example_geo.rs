@@ -13,7 +13,9 @@ use crate::bias::analysis::{BiasVehicle, BiasVehicleConfig};
 use crate::bias::pitch::PitchConfig;
 use crate::bias::whecon::{WheconConfig, WheconGains, WheconSpec, design_whecon};
 use crate::estimation::MekfConfig;
-use crate::modes::{Fault, FaultFlags, Guard, ModeId, ModeRules, SensorStatus, SequenceConfig, Timeout, Transition};
+use crate::modes::{
+    Fault, FaultFlags, Guard, ModeId, ModeProfile, ModeRules, SensorStatus, SequenceConfig, Timeout, Transition,
+};
 use crate::momentum::{ThrusterDumpingConfig, UnloadTriggerConfig};
 use crate::spin::anc::{AncAxes, AncConfig};
 use crate::spin::despin::DespinConfig;
@@ -297,6 +299,7 @@ fn rules(
         max_rate: Some(max_rate),
         safe_on,
         fault_hold: 60.0,
+        profile: ModeProfile::default(),
     }
 }
 

@@ -17,8 +17,11 @@ use crate::capacity::{MAX_THRUSTERS, MAX_WHEELS};
 use crate::error::{ConfigError, Problem, in_range, positive};
 use crate::events::{Event, EventKind, EventList, Rejection};
 use crate::guidance::{Guidance, GuidanceConfig, PointingTarget, Reference};
-use crate::laws::{ErrorLawConfig, FeedForward, LawOutput, LoopShape, PdGains, QuaternionLaw};
-use crate::modes::{Fault, FaultFlags, ModeId, ModeManager};
+use crate::laws::{AttitudeLaw, ErrorLawConfig, FeedForward, LawChoice, LawOutput, LoopShape, PdGains};
+use crate::modes::{
+    AttitudeSource, Completion, Controller, Fault, FaultFlags, ModeBehaviour, ModeId, ModeManager, ModeProfile,
+    SpinLaw, SubState, Target,
+};
 use crate::slew::ThreeAxisTimeOptimal;
 
 /// Telecommands processed per cycle; more are rejected with [`Rejection::TooMany`].
@@ -44,7 +47,8 @@ pub struct Fsw {
     pub(super) manager: ModeManager,
     pub(super) estimator: AttitudeDetermination,
     pub(super) guidance: Guidance,
-    pub(super) law: QuaternionLaw,
+    /// The attitude law of the mode's profile, built on entry.
+    pub(super) law: AttitudeLaw,
     pub(super) bdot: Option<Bdot>,
     /// The per-axis time-optimal slew law, when the `slew` mode flies it (Sidi §7.6).
     pub(super) time_optimal: Option<ThreeAxisTimeOptimal>,
@@ -61,6 +65,8 @@ pub struct Fsw {
     pub(super) spin: Option<SpinControl>,
     /// The mode whose controllers were last initialised.
     entered: Option<ModeId>,
+    /// The profile of that mode.
+    pub(super) profile: ModeProfile,
     /// The sun modes fly the direct sun-sensor law: entered without an attitude fix.
     pub(super) sun_direct: bool,
     /// Earth acquisition searches by rolling about the sun line until the earth sensor
@@ -93,6 +99,8 @@ pub(super) struct Control {
     pub(super) engine_on: bool,
     /// Explicit thruster on-times [s] (precession kicks).
     pub(super) jets: Option<[f64; MAX_THRUSTERS]>,
+    /// What the controller is doing within the mode.
+    pub(super) sub_state: SubState,
 }
 
 impl Control {
@@ -112,6 +120,7 @@ impl Control {
             wheel_torque: None,
             engine_on: false,
             jets: None,
+            sub_state: SubState::Nominal,
         }
     }
 }
@@ -128,7 +137,7 @@ impl Fsw {
         let actuators = Actuators::try_new(&config)?;
         check_modes_supported(&config, &actuators)?;
         let p = config.pointing;
-        let law = pointing_law(&config, p.natural_frequency, p.damping)?;
+        let law = pointing_law(&config, LawChoice::Quaternion, p.natural_frequency, p.damping)?;
         let bdot = config.rate_damping.bdot.map(Bdot::try_new).transpose()?;
         let time_optimal = config.slew.time_optimal.map(ThreeAxisTimeOptimal::try_new).transpose()?;
         let target = config.initial_target.try_normalize().unwrap_or(Quaternion::IDENTITY);
@@ -139,7 +148,7 @@ impl Fsw {
         let spin = config.spin.map(|s| SpinControl::try_new(s, config.inertia.z)).transpose()?;
         Ok(Self {
             manager: ModeManager::try_new(config.sequence)?,
-            estimator: AttitudeDetermination::try_new(config.estimator)?,
+            estimator: AttitudeDetermination::try_new(config.estimator, gyroless_filter(&config))?,
             guidance,
             law,
             bdot,
@@ -160,6 +169,7 @@ impl Fsw {
             burn: config.engine.map(BurnMonitor::new),
             spin,
             entered: None,
+            profile: ModeProfile::default(),
             sun_direct: false,
             earth_search: false,
             fault_response: FaultResponse::default(),
@@ -235,26 +245,39 @@ impl Fsw {
         StepOutput { commands, telemetry }
     }
 
-    /// Initialises the controllers of `mode` on entry.
+    /// Initialises the controllers of `mode` on entry: its profile's source and law,
+    /// the modulators, and what its behaviour starts (a burn, a precession plan).
     fn enter(&mut self, mode: ModeId, checked: &CheckedFrame) {
+        let behaviour = ModeBehaviour::of(mode);
         self.entered = Some(mode);
+        self.profile = self.config.sequence.rules(mode).profile;
+        self.estimator.select(self.profile.source);
+        self.rebuild_law();
         self.sun_direct = !self.estimator.initialised();
-        self.earth_search =
-            mode == ModeId::EarthAcquisition && self.config.fitted_sensors.earth && !checked.frame.earth.valid;
+        self.earth_search = behaviour.earth_search && self.config.fitted_sensors.earth && !checked.frame.earth.valid;
         if let Some(t) = self.thrusters.as_mut() {
             t.reset();
         }
         if let Some(b) = self.bias.as_mut() {
             b.reset();
         }
-        if let (Some(b), ModeId::ApogeeBoost | ModeId::SpinDeltaV) = (self.burn.as_mut(), mode) {
+        if let (Some(b), Completion::Burn) = (self.burn.as_mut(), behaviour.completion) {
             b.start();
         }
         if let Some(s) = self.spin.as_mut() {
             s.reset();
-            if mode == ModeId::SpinPrecession {
+            if behaviour.controller == Controller::Precession {
                 s.start_precession(&self.estimator.attitude(), &checked.frame.navigation.value.sun_direction);
             }
+        }
+    }
+
+    /// The profile's law at the active loop shape (validated for every enabled mode at
+    /// construction; a failure keeps the previous law).
+    fn rebuild_law(&mut self) {
+        let p = self.parameters;
+        if let Ok(law) = pointing_law(&self.config, self.profile.law, p.natural_frequency, p.damping) {
+            self.law = law;
         }
     }
 
@@ -267,7 +290,7 @@ impl Fsw {
         field: Option<&Vector3>,
     ) -> Commands {
         let thruster_branch = self.thrusters.as_ref().map(ThrusterChain::branch).unwrap_or_default();
-        if mode == ModeId::Standby {
+        if ModeBehaviour::of(mode).controller == Controller::Idle {
             return Commands { thruster_branch, ..Commands::default() };
         }
         let wheel_request = if control.route == Route::Wheels { control.torque } else { Vector3::zeros() };
@@ -358,7 +381,8 @@ impl Fsw {
             }
             Telecommand::PointAt(q) => {
                 self.target = q.try_normalize().ok_or(Rejection::InvalidArgument)?;
-                if self.guided_mode == Some(ModeId::FinePointing) {
+                // A mode holding the inertial target takes the new one at once.
+                if self.guided_mode.is_some_and(|m| ModeBehaviour::of(m).target == Target::Inertial) {
                     self.guided_mode = None;
                 }
                 Ok(())
@@ -401,7 +425,7 @@ impl Fsw {
             }
             ParameterTable::PointingBandwidth { natural_frequency, damping } => {
                 // Validated at load; a failure here leaves the old law in place.
-                if let Ok(law) = pointing_law(&self.config, natural_frequency, damping) {
+                if let Ok(law) = pointing_law(&self.config, self.profile.law, natural_frequency, damping) {
                     self.law = law;
                     self.parameters.natural_frequency = natural_frequency;
                     self.parameters.damping = damping;
@@ -456,6 +480,8 @@ impl Fsw {
             time: now,
             mode: self.manager.mode(),
             time_in_mode: self.manager.time_in_mode(now),
+            profile: self.profile,
+            sub_state: control.sub_state,
             estimator_initialised: self.estimator.initialised(),
             attitude,
             rate: self.estimator.rate(),
@@ -488,15 +514,29 @@ impl Fsw {
     }
 }
 
-/// The pointing law for the spacecraft inertia and the given loop shape (Eq. 7.6.7).
-fn pointing_law(config: &FswConfig, wn: f64, zeta: f64) -> Result<QuaternionLaw, ConfigError> {
+/// The law `choice` for the spacecraft inertia and the given loop shape (Eq. 7.6.7).
+pub(super) fn pointing_law(
+    config: &FswConfig,
+    choice: LawChoice,
+    wn: f64,
+    zeta: f64,
+) -> Result<AttitudeLaw, ConfigError> {
     let gains = PdGains::design(&config.inertia, &LoopShape::uniform(wn, zeta))?;
-    QuaternionLaw::try_new(ErrorLawConfig {
+    let law = ErrorLawConfig {
         gains,
         inertia: config.inertia,
         feed_forward: FeedForward::RateAndAcceleration,
         torque_limit: Some(config.pointing.torque_limit),
-    })
+    };
+    AttitudeLaw::try_new(choice, law, config.profile_parameters.integral)
+}
+
+/// The rate filter of the `gyroless` source, if an enabled mode flies it.
+fn gyroless_filter(config: &FswConfig) -> Option<crate::estimation::RateEstimatorConfig> {
+    let flies = |m: &ModeId| {
+        config.sequence.is_enabled(*m) && config.sequence.rules(*m).profile.source == AttitudeSource::Gyroless
+    };
+    ModeId::ALL.iter().any(flies).then_some(config.profile_parameters.rate_filter)
 }
 
 fn validate_table(config: &FswConfig, table: &ParameterTable) -> Result<(), ConfigError> {
@@ -514,39 +554,41 @@ fn validate_table(config: &FswConfig, table: &ParameterTable) -> Result<(), Conf
         ParameterTable::PointingBandwidth { natural_frequency, damping } => {
             positive("natural_frequency", natural_frequency)?;
             in_range("damping", damping, 0.05, 5.0)?;
-            pointing_law(config, natural_frequency, damping).map(|_| ())
+            pointing_law(config, LawChoice::Quaternion, natural_frequency, damping).map(|_| ())
         }
     }
 }
 
-/// Every enabled mode must have the actuators and sections it needs: three-axis modes
-/// wheels or thrusters; burns an engine and thrusters; the bias modes a momentum wheel
-/// and thrusters; the spin modes their section and thrusters.
+/// Every enabled mode must have the actuators and sections its behaviour needs
+/// (three-axis control wheels or thrusters; burns an engine and thrusters; the bias
+/// modes a momentum wheel and thrusters; the spin modes their section and thrusters)
+/// and what its profile chooses.
 fn check_modes_supported(config: &FswConfig, actuators: &Actuators) -> Result<(), ConfigError> {
+    for mode in ModeId::ALL.iter().copied().filter(|&m| config.sequence.is_enabled(m)) {
+        if !behaviour_supported(config, actuators, ModeBehaviour::of(mode)) {
+            return Err(ConfigError::new(mode.name(), Problem::Unsupported));
+        }
+        config.check_profile(mode)?;
+    }
+    Ok(())
+}
+
+fn behaviour_supported(config: &FswConfig, actuators: &Actuators, behaviour: ModeBehaviour) -> bool {
     let thrusters = config.thrusters.is_some();
     let engine = config.engine.is_some() && thrusters;
     let spin = config.spin.is_some() && thrusters;
     let attitude = actuators.has_wheels() || thrusters;
-    for mode in ModeId::ALL.iter().copied().filter(|&m| config.sequence.is_enabled(m)) {
-        let supported = match mode {
-            ModeId::Standby => true,
-            ModeId::RateDamping => {
-                config.rate_damping.bdot.is_some() || (config.rate_damping.wheel_gain.is_some() && attitude)
-            }
-            ModeId::ApogeeBoost => engine,
-            ModeId::WheelRunUp | ModeId::StationKeeping | ModeId::Normal => {
-                config.momentum_wheel.is_some() && thrusters
-            }
-            ModeId::SpinUp | ModeId::Despin | ModeId::Denutation => spin,
-            ModeId::SpinDeltaV => spin && engine,
-            ModeId::SpinPrecession => spin && config.spin.is_some_and(|s| s.precession.is_some()),
-            _ => attitude,
-        };
-        if !supported {
-            return Err(ConfigError::new(mode.name(), Problem::Unsupported));
-        }
+    let rd = config.rate_damping;
+    match behaviour.controller {
+        Controller::Idle => true,
+        Controller::RateDamping => rd.bdot.is_some() || (rd.wheel_gain.is_some() && attitude),
+        Controller::ThreeAxis if behaviour.engine => engine,
+        Controller::ThreeAxis => attitude,
+        Controller::WheelRunUp | Controller::MomentumBias => config.momentum_wheel.is_some() && thrusters,
+        Controller::Spin(SpinLaw::DeltaV) => spin && engine,
+        Controller::Spin(_) => spin,
+        Controller::Precession => spin && config.spin.is_some_and(|s| s.precession.is_some()),
     }
-    Ok(())
 }
 
 /// Measured wheel speeds [rad/s] (0 where invalid) and whether a fitted wheel's

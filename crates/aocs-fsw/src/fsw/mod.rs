@@ -23,8 +23,8 @@ pub use attitude_determination::UpdatesUsed;
 pub use burn::BurnStatus;
 pub use commands::{Commands, ThrusterBranch};
 pub use config::{
-    EngineConfig, EstimatorConfig, FswConfig, MomentumWheelConfig, PointingConfig, PrecessionSetup, RateDampingConfig,
-    SlewLimits, SpinConfig, SunPointingConfig, ThrustersConfig, UnloadingConfig, WheelsConfig,
+    EngineConfig, EstimatorConfig, FswConfig, MomentumWheelConfig, PointingConfig, PrecessionSetup, ProfileParameters,
+    RateDampingConfig, SlewLimits, SpinConfig, SunPointingConfig, ThrustersConfig, UnloadingConfig, WheelsConfig,
 };
 pub use example_geo::{impulse_bit_modulator, six_thruster_set};
 pub use executive::{ActiveParameters, Fsw, MAX_TELECOMMANDS_PER_STEP};

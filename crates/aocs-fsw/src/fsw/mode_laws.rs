@@ -9,30 +9,31 @@ use crate::Vector3;
 use crate::capacity::MAX_WHEELS;
 use crate::guidance::{GuidanceInput, PointingTarget, Reference, SlewProfile, SlewProfileConfig, orbit_frame};
 use crate::laws::{LawOutput, LawStatus};
-use crate::modes::{FaultFlags, GuardInputs, ModeId};
+use crate::modes::{
+    Actuation, Completion, Controller, FaultFlags, GuardInputs, LawChoice, ModeBehaviour, ModeId, SpinLaw, SubState,
+    Target,
+};
 use crate::slew::rotation_error;
 
 impl Fsw {
-    /// The control of `mode` this cycle (`dt` [s] advances guidance clocks and filters;
-    /// `h_wheels` is the wheel momentum in body axes [N·m·s]).
+    /// The control of the mode entered last (`mode`) this cycle (`dt` [s] advances
+    /// guidance clocks and filters; `h_wheels` is the wheel momentum in body axes
+    /// [N·m·s]), as its behaviour ([`ModeBehaviour::of`]) and profile say.
     pub(super) fn control(&mut self, mode: ModeId, checked: &CheckedFrame, dt: f64, h_wheels: &Vector3) -> Control {
-        let sun_modes = matches!(mode, ModeId::SunAcquisition | ModeId::SunPointing | ModeId::Safe);
+        let behaviour = ModeBehaviour::of(mode);
         if checked.frame.earth.valid {
             self.earth_search = false;
         }
         let searching =
-            (mode == ModeId::GyroCalibration && !self.estimator.initialised() && self.config.fitted_sensors.earth)
-                || (mode == ModeId::EarthAcquisition && self.earth_search);
-        match mode {
-            ModeId::Standby => Control::idle(),
-            ModeId::RateDamping => self.rate_damping(checked),
-            _ if (sun_modes && self.sun_direct) || searching => self.sun_vector(mode, checked),
-            ModeId::ApogeeBoost => {
-                let mut c = self.three_axis(mode, checked, dt, h_wheels);
-                c.engine_on = self.burn.is_some_and(|b| !b.complete());
-                c
-            }
-            ModeId::WheelRunUp => {
+            (behaviour.earth_search_until_fix && !self.estimator.initialised() && self.config.fitted_sensors.earth)
+                || (behaviour.earth_search && self.earth_search);
+        let sun_law = (behaviour.sun_law_without_fix && self.sun_direct) || searching;
+        let mut c = match behaviour.controller {
+            Controller::Idle => Control::idle(),
+            Controller::RateDamping => self.rate_damping(checked),
+            _ if sun_law => self.sun_vector(behaviour.target, searching, checked),
+            Controller::ThreeAxis => self.three_axis(mode, checked, dt, h_wheels),
+            Controller::WheelRunUp => {
                 let mut c = self.three_axis(mode, checked, dt, h_wheels);
                 c.wheel_torque = self
                     .momentum_wheel_speed(checked)
@@ -40,21 +41,22 @@ impl Fsw {
                     .map(|(w, b)| b.run_up(w, self.config.period));
                 c
             }
-            ModeId::StationKeeping | ModeId::Normal => self.bias_control(checked, dt),
-            ModeId::SpinUp | ModeId::SpinDeltaV | ModeId::Despin | ModeId::Denutation => self.spin_control(mode),
-            ModeId::SpinPrecession => self.precession(checked),
-            ModeId::Slew if self.time_optimal.is_some() => self.time_optimal_slew(h_wheels),
-            _ => self.three_axis(mode, checked, dt, h_wheels),
-        }
+            Controller::MomentumBias => self.bias_control(checked, dt),
+            Controller::Spin(law) => self.spin_control(law),
+            Controller::Precession => self.precession(checked),
+        };
+        c.engine_on = behaviour.engine && self.burn.is_some_and(|b| !b.complete());
+        c
     }
 
-    /// The route of a three-axis torque: the reaction wheels if fitted, else the
-    /// thrusters through their PWPF.
+    /// The route of a three-axis torque by the profile: with [`Actuation::Auto`] the
+    /// reaction wheels if fitted, else the thrusters through their PWPF.
     fn attitude_route(&self) -> Route {
-        if self.actuators.has_wheels() || self.thrusters.is_none() {
-            Route::Wheels
-        } else {
-            Route::Thrusters(Modulation::Attitude)
+        match self.profile.actuation {
+            Actuation::Wheels => Route::Wheels,
+            Actuation::Thrusters => Route::Thrusters(Modulation::Attitude),
+            Actuation::Auto if self.actuators.has_wheels() || self.thrusters.is_none() => Route::Wheels,
+            Actuation::Auto => Route::Thrusters(Modulation::Attitude),
         }
     }
 
@@ -74,7 +76,7 @@ impl Fsw {
         c
     }
 
-    /// Guidance and the quaternion law with gyroscopic decoupling, on the attitude route.
+    /// Guidance and the profile's law with gyroscopic decoupling, on the attitude route.
     fn three_axis(&mut self, mode: ModeId, checked: &CheckedFrame, dt: f64, h_wheels: &Vector3) -> Control {
         let mut c = self.pointing(mode, checked, dt);
         c.torque += self.gyroscopic_torque(h_wheels);
@@ -82,29 +84,24 @@ impl Fsw {
         c
     }
 
-    /// The `slew` mode on the per-axis quasi-time-optimal law (Sidi §7.6): each body
-    /// axis of the rotation error `α e` to the inertial target (with its rate `−ω`, the
-    /// target being at rest) through its own switching curve, plus the gyroscopic
-    /// decoupling.
-    fn time_optimal_slew(&mut self, h_wheels: &Vector3) -> Control {
+    /// The per-axis quasi-time-optimal law (Sidi §7.6) to `reference`: each body axis
+    /// of the rotation error `α e` (with its rate `−ω_BR`) through its own switching
+    /// curve; `None` without the law's parameters.
+    fn time_optimal(&mut self, reference: &Reference) -> Option<LawOutput> {
         let attitude = self.estimator.attitude();
-        let rate = self.estimator.rate();
-        let error = rotation_error(&attitude, &self.target);
-        let Some(out) = self.time_optimal.as_mut().map(|l| l.step(&error, &-rate)) else {
-            return Control::idle();
-        };
-        let law = LawOutput {
+        let qe = attitude.error_to(&reference.attitude);
+        let relative_rate = self.estimator.rate() - qe.dcm().0.transpose() * reference.rate;
+        let error = rotation_error(&attitude, &reference.attitude);
+        let out = self.time_optimal.as_mut()?.step(&error, &-relative_rate);
+        Some(LawOutput {
             error,
-            error_angle: attitude.error_to(&self.target).angle(),
-            relative_rate: rate,
+            error_angle: qe.angle(),
+            relative_rate,
             unsaturated: out.axes.map(|a| a.unclamped).into(),
             torque: out.torque,
             scale: 1.0,
             ..LawOutput::default()
-        };
-        let mut c = Control::torque(out.torque + self.gyroscopic_torque(h_wheels), law, self.attitude_route());
-        c.reference = Some(Reference::fixed(self.target));
-        c
+        })
     }
 
     /// Gyroscopic decoupling `ω × (I ω + h_w)` [N·m]: the coupling terms of Euler's
@@ -133,11 +130,18 @@ impl Fsw {
             sun: sun_seen.then_some(nav.sun_direction),
         };
         let reference = self.guidance.step(&input, dt).reference;
-        let law = if self.estimator.initialised() {
-            self.law.step(&self.estimator.attitude(), &reference.attitude, &reference.rate_input(self.estimator.rate()))
+        let time_optimal = match self.profile.law {
+            LawChoice::TimeOptimal if self.estimator.initialised() => self.time_optimal(&reference),
+            _ => None,
+        };
+        let law = if let Some(law) = time_optimal {
+            law
+        } else if self.estimator.initialised() {
+            let rates = reference.rate_input(self.estimator.rate());
+            self.law.step(&self.estimator.attitude(), &reference.attitude, &rates, self.config.period)
         } else {
             // No absolute attitude yet: damp the rates only.
-            let kd = self.law.config().gains.kd;
+            let kd = self.law.gains().kd;
             let torque = -kd.component_mul(&self.estimator.rate());
             LawOutput {
                 error_angle: core::f64::consts::PI,
@@ -157,18 +161,18 @@ impl Fsw {
     /// Sets the guidance target of `mode` on entry.
     fn enter_guidance(&mut self, mode: ModeId) {
         let sp = self.config.sun_pointing;
-        let target = match mode {
-            ModeId::SunAcquisition => PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: 0.0 },
+        let target = match ModeBehaviour::of(mode).target {
+            Target::SunAcquisition => PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: 0.0 },
             // Gyro calibration against the earth and sun sensors (Table 1.1 events 9-10):
             // the earth on +Z_B (the earth sensor's boresight) and the sun as near its
             // axis as the geometry allows.
-            ModeId::GyroCalibration if self.config.fitted_sensors.earth => {
+            Target::Calibration if self.config.fitted_sensors.earth => {
                 PointingTarget::NadirAndSun { nadir_axis: Vector3::z(), sun_axis: sp.body_axis }
             }
-            ModeId::SunPointing | ModeId::GyroCalibration => {
+            Target::SunPointing | Target::Calibration => {
                 PointingTarget::SunPointing { body_axis: sp.body_axis, roll_rate: sp.roll_rate }
             }
-            ModeId::Safe => match sp.search_rate.try_normalize(1e-12) {
+            Target::SunSafe => match sp.search_rate.try_normalize(1e-12) {
                 Some(axis) => PointingTarget::SunSafe {
                     sun_axis: sp.body_axis,
                     search_axis: axis,
@@ -178,10 +182,9 @@ impl Fsw {
             },
             // The apogee-boost attitude is the earth-acquisition one (+Z_B to the earth,
             // Table 1.1 event 11); GEO acquisition and the wheel run-up hold the orbit frame.
-            ModeId::EarthAcquisition | ModeId::GeoEarthAcquisition | ModeId::ApogeeBoost | ModeId::WheelRunUp => {
-                PointingTarget::Nadir
-            }
-            ModeId::Slew => {
+            Target::Nadir => PointingTarget::Nadir,
+            // The time-optimal law turns to the target itself (Sidi §7.6).
+            Target::Slew if self.profile.law != LawChoice::TimeOptimal => {
                 let limits = self.config.slew;
                 let plan = SlewProfile::try_new(SlewProfileConfig {
                     start: self.estimator.attitude(),
@@ -194,7 +197,7 @@ impl Fsw {
                     Err(_) => PointingTarget::Inertial { attitude: self.target },
                 }
             }
-            _ => PointingTarget::Inertial { attitude: self.target },
+            Target::Slew | Target::Inertial => PointingTarget::Inertial { attitude: self.target },
         };
         // Every target above is built from validated configuration; on the impossible
         // failure the previous target stays.
@@ -210,7 +213,7 @@ impl Fsw {
     /// `T = K_d ∘ (sat(K/K_d ∘ e) + ω_ref − ω)`, with `ω_ref = roll_rate s` (the roll about
     /// the sun line of `sun_pointing` and of the earth search of gyro calibration), or
     /// the search rate while the sun is not seen (zero in a predicted eclipse).
-    fn sun_vector(&mut self, mode: ModeId, checked: &CheckedFrame) -> Control {
+    fn sun_vector(&mut self, target: Target, earth_search: bool, checked: &CheckedFrame) -> Control {
         let f = &checked.frame;
         let sp = self.config.sun_pointing;
         let rate = self.estimator.rate();
@@ -220,14 +223,14 @@ impl Fsw {
             Some(s) => {
                 let angle = libm::acos(b.dot(&s).clamp(-1.0, 1.0));
                 let axis = b.cross(&s).try_normalize(1e-9).unwrap_or_else(|| perpendicular(&b));
-                let roll = if mode == ModeId::SunAcquisition { 0.0 } else { sp.roll_rate };
+                let roll = if target == Target::SunAcquisition { 0.0 } else { sp.roll_rate };
                 (axis * angle, angle, s * roll)
             }
             // In a predicted eclipse there is nothing to find: hold the rate at zero.
             None if self.in_eclipse() => (Vector3::zeros(), core::f64::consts::PI, Vector3::zeros()),
             None => (Vector3::zeros(), core::f64::consts::PI, sp.search_rate),
         };
-        let gains = self.law.config().gains;
+        let gains = *self.law.gains();
         let approach = gains.k.component_mul(&error).zip_map(&gains.kd, |ke, kd| if kd > 0.0 { ke / kd } else { 0.0 });
         let max_rate = self.config.slew.max_rate;
         let approach = if approach.norm() > max_rate { approach * (max_rate / approach.norm()) } else { approach };
@@ -253,7 +256,13 @@ impl Fsw {
             status: if scale < 1.0 { LawStatus::Saturated } else { LawStatus::Nominal },
             ..Default::default()
         };
-        Control::torque(torque, law, self.attitude_route())
+        let mut c = Control::torque(torque, law, self.attitude_route());
+        c.sub_state = match sun {
+            _ if earth_search => SubState::EarthSearch,
+            Some(_) => SubState::SunHold,
+            None => SubState::SunSearch,
+        };
+        c
     }
 
     /// The measured momentum-wheel speed [rad/s], if the wheel and its tachometer are valid.
@@ -293,14 +302,14 @@ impl Fsw {
     }
 
     /// The spin-up, spinning burn, despin and denutation laws through the thrusters.
-    fn spin_control(&mut self, mode: ModeId) -> Control {
+    fn spin_control(&mut self, spin_law: SpinLaw) -> Control {
         let rate = self.estimator.rate();
         let Some(s) = self.spin.as_mut() else { return Control::idle() };
-        let command = match mode {
-            ModeId::SpinUp => s.spin_up(&rate),
-            ModeId::SpinDeltaV => s.delta_v(&rate),
-            ModeId::Despin => s.despin(&rate),
-            _ => s.denutate(&rate),
+        let command = match spin_law {
+            SpinLaw::SpinUp => s.spin_up(&rate),
+            SpinLaw::DeltaV => s.delta_v(&rate),
+            SpinLaw::Despin => s.despin(&rate),
+            SpinLaw::Denutation => s.denutate(&rate),
         };
         let law = LawOutput {
             relative_rate: command.relative_rate,
@@ -309,9 +318,7 @@ impl Fsw {
             scale: 1.0,
             ..Default::default()
         };
-        let mut c = Control::torque(command.torque, law, Route::Thrusters(Modulation::Direct));
-        c.engine_on = mode == ModeId::SpinDeltaV && self.burn.is_some_and(|b| !b.complete());
-        c
+        Control::torque(command.torque, law, Route::Thrusters(Modulation::Direct))
     }
 
     /// The precession kicks of the plan made on entry.
@@ -340,24 +347,23 @@ impl Fsw {
         faults: FaultFlags,
         speeds: &[f64; MAX_WHEELS],
     ) -> GuardInputs {
-        let mode = self.manager.mode();
-        let rate = match mode {
-            ModeId::Standby => self.estimator.rate().norm(),
-            _ => control.law.relative_rate.norm(),
-        };
+        let behaviour = ModeBehaviour::of(self.manager.mode());
+        let rate =
+            if behaviour.inertial_rate_guard { self.estimator.rate().norm() } else { control.law.relative_rate.norm() };
         // A slew is judged against its end attitude, not the moving profile reference.
-        let attitude_error = match mode {
-            ModeId::Slew => self.estimator.attitude().error_to(&self.target).angle(),
-            _ => control.law.error_angle,
+        let attitude_error = if behaviour.final_target_guard {
+            self.estimator.attitude().error_to(&self.target).angle()
+        } else {
+            control.law.error_angle
         };
         let wheel_momentum_fraction = match (&self.bias, &self.config.momentum_wheel) {
             (Some(b), Some(w)) => b.fraction(speeds.get(w.index).copied().unwrap_or(0.0)),
             _ => 0.0,
         };
-        let burn_complete = match mode {
-            ModeId::ApogeeBoost | ModeId::SpinDeltaV => self.burn.is_some_and(|b| b.complete()),
-            ModeId::SpinPrecession => self.spin.is_some_and(|s| s.precession_complete()),
-            _ => false,
+        let burn_complete = match behaviour.completion {
+            Completion::Burn => self.burn.is_some_and(|b| b.complete()),
+            Completion::Precession => self.spin.is_some_and(|s| s.precession_complete()),
+            Completion::None => false,
         };
         GuardInputs {
             time: now,

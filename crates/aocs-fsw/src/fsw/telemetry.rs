@@ -6,7 +6,7 @@ use crate::attitude::Quaternion;
 use crate::capacity::MAX_WHEELS;
 use crate::events::EventList;
 use crate::laws::LawOutput;
-use crate::modes::{FaultFlags, ModeId};
+use crate::modes::{FaultFlags, ModeId, ModeProfile, SubState};
 
 /// What one cycle estimated, decided and commanded.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -17,6 +17,10 @@ pub struct Telemetry {
     pub mode: ModeId,
     /// Time in that mode \[s\].
     pub time_in_mode: f64,
+    /// The methods the mode in charge this cycle flew (law, source, actuation).
+    pub profile: ModeProfile,
+    /// What its controller was doing within the mode.
+    pub sub_state: SubState,
     /// Whether the attitude estimate has been initialised by an absolute fix.
     pub estimator_initialised: bool,
     /// Estimated attitude, inertial -> body.

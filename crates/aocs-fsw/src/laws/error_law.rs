@@ -113,7 +113,9 @@ pub struct LawOutput {
     pub rate_feed_forward: Vector3,
     /// `I ∘ ω̇_com` in body axes [N·m] (zero unless fed forward).
     pub acceleration_feed_forward: Vector3,
-    /// Sum of the four terms before saturation [N·m].
+    /// `K_i ∘ ∫e dt` [N·m] (zero but in the PID law).
+    pub integral: Vector3,
+    /// Sum of the terms before saturation [N·m].
     pub unsaturated: Vector3,
     /// Common saturation factor in [0, 1] [-].
     pub scale: f64,
@@ -160,6 +162,11 @@ impl ErrorLaw {
 
     /// One law step: `T = K e − K_d ω_BR + K_d ω_com + I ω̇_com`, scaled into the limits.
     pub(crate) fn step(&mut self, g: &ErrorGeometry, rates: &RateInput) -> LawOutput {
+        self.step_with(g, rates, &Vector3::zeros())
+    }
+
+    /// [`Self::step`] with the integral term `integral` [N·m] added before the limits.
+    pub(crate) fn step_with(&mut self, g: &ErrorGeometry, rates: &RateInput, integral: &Vector3) -> LawOutput {
         let finite = |m: &Matrix3| m.iter().all(|x| x.is_finite());
         let inputs_finite = rates.is_finite()
             && g.error.iter().all(|x| x.is_finite())
@@ -174,7 +181,7 @@ impl ErrorLaw {
         let (rate_ff, accel_ff) = self.feed_forward(&g.target_from_body.transpose(), rates);
         let proportional = c.gains.k.component_mul(&g.error);
         let derivative = -c.gains.kd.component_mul(&relative_rate);
-        let unsaturated = proportional + derivative + rate_ff + accel_ff;
+        let unsaturated = proportional + derivative + rate_ff + accel_ff + integral;
         if !unsaturated.iter().all(|x| x.is_finite()) {
             return self.hold();
         }
@@ -188,6 +195,7 @@ impl ErrorLaw {
             derivative,
             rate_feed_forward: rate_ff,
             acceleration_feed_forward: accel_ff,
+            integral: *integral,
             unsaturated,
             scale: scaled.scale,
             torque: scaled.value,

@@ -36,6 +36,11 @@ impl EulerAngleLaw {
         Ok(Self { core: ErrorLaw::try_new(config.law)?, sequence: config.sequence })
     }
 
+    /// The configuration shared with the other laws.
+    pub fn config(&self) -> &ErrorLawConfig {
+        self.core.config()
+    }
+
     /// The Euler sequence of the angles.
     pub fn sequence(&self) -> EulerSequence {
         self.sequence

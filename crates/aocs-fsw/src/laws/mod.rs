@@ -33,6 +33,7 @@
 //! # Ok::<(), aocs_fsw::ConfigError>(())
 //! ```
 
+mod attitude_law;
 mod dcm;
 mod error_law;
 mod euler_angle;
@@ -42,6 +43,7 @@ mod pid;
 mod quaternion;
 mod saturation;
 
+pub use attitude_law::{AttitudeLaw, IntegralConfig, LawChoice, PidLaw};
 pub use dcm::DcmLaw;
 pub use error_law::{ErrorLawConfig, FeedForward, LawOutput, LawStatus, RateInput};
 pub use euler_angle::{EulerAngleLaw, EulerAngleLawConfig};

@@ -1,6 +1,7 @@
 //! Quaternion error law, Sidi Eqs. 7.2.13-7.2.15.
 
-use super::error_law::{ErrorGeometry, ErrorLaw};
+use super::attitude_law::quaternion_geometry;
+use super::error_law::ErrorLaw;
 use super::{ErrorLawConfig, LawOutput, RateInput};
 use crate::attitude::Quaternion;
 use crate::error::ConfigError;
@@ -32,15 +33,8 @@ impl QuaternionLaw {
     /// (both from the same reference frame; normalised here). A zero or non-finite
     /// quaternion or rate holds the last output.
     pub fn step(&mut self, state: &Quaternion, target: &Quaternion, rates: &RateInput) -> LawOutput {
-        let (Some(s), Some(t)) = (state.try_normalize(), target.try_normalize()) else {
+        let Some(geometry) = quaternion_geometry(state, target) else {
             return self.core.hold();
-        };
-        let qe = s.error_to(&t);
-        let geometry = ErrorGeometry {
-            error: qe.vector() * (2.0 * qe.scalar()),
-            angle: qe.angle(),
-            body_from_ref: s.dcm().0,
-            target_from_body: qe.dcm().0,
         };
         self.core.step(&geometry, rates)
     }

@@ -10,12 +10,16 @@ pub mod fdir;
 mod guard;
 mod manager;
 mod mode_id;
+mod profile;
 mod sequence;
 
 pub use faults::{Fault, FaultFlags};
 pub use guard::{Guard, GuardInputs, Sensor, SensorStatus};
 pub use manager::ModeManager;
 pub use mode_id::ModeId;
+pub use profile::{
+    Actuation, AttitudeSource, Completion, Controller, LawChoice, ModeBehaviour, ModeProfile, SpinLaw, SubState, Target,
+};
 pub use sequence::{ModeRules, SequenceConfig, Timeout, Transition};
 
 #[cfg(test)]

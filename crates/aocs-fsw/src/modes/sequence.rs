@@ -1,7 +1,7 @@
 //! The configured mission sequence: per-mode transitions, timeouts and fault rules,
 //! validated once at construction.
 
-use super::{FaultFlags, Guard, ModeId};
+use super::{FaultFlags, Guard, ModeId, ModeProfile};
 use crate::capacity::MAX_TRANSITIONS_PER_MODE;
 use crate::error::{ConfigError, Problem, non_negative, positive};
 
@@ -47,6 +47,9 @@ pub struct ModeRules {
     pub safe_on: FaultFlags,
     /// Persistence of a fault (or limit violation) before the fallback \[s\].
     pub fault_hold: f64,
+    /// The methods the mode flies (law, attitude source, actuation).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub profile: ModeProfile,
 }
 
 impl ModeRules {
