@@ -227,7 +227,8 @@ fn a_log_without_actuator_channels_still_gets_every_plot_with_notes() {
     let mcap = dir.join("run.mcap");
     let bytes = mcap_with(|m| {
         for i in 0..5 {
-            m.log(messages::FSW_MODE, f64::from(i), &Mode { mode: "safe".into(), mode_id: 2 }).unwrap();
+            m.log(messages::FSW_MODE, f64::from(i), &Mode { mode: "safe".into(), mode_id: 2, ..Mode::default() })
+                .unwrap();
         }
     });
     std::fs::write(&mcap, bytes).unwrap();

@@ -38,7 +38,7 @@ fn log_all<W: std::io::Write>(log: &mut McapLog<W>, i: usize) {
     log.log(SENSOR_MAGNETOMETER, t, &Magnetometer { valid: true, field_t: three(2e-5) }).unwrap();
     log.log(FSW_ESTIMATE, t, &Estimate::default()).unwrap();
     log.log(FSW_ATTITUDE_ERROR, t, &error).unwrap();
-    log.log(FSW_MODE, t, &Mode { mode: "normal".into(), mode_id: 3 }).unwrap();
+    log.log(FSW_MODE, t, &Mode { mode: "normal".into(), mode_id: 3, ..Mode::default() }).unwrap();
     log.log(FSW_LAW, t, &Law { status: "nominal".into(), ..Law::default() }).unwrap();
     log.log(FSW_COMMANDS, t, &Commands { wheel_torque_nm: vec![0.01; 4], ..Commands::default() }).unwrap();
     log.log(ACTUATORS_APPLIED, t, &Applied { interval_s: 0.1, ..Applied::default() }).unwrap();

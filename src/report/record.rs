@@ -7,6 +7,7 @@
 use std::collections::BTreeMap;
 
 use aocs_fsw::events::EventKind;
+use aocs_fsw::modes::ModeProfile;
 
 use crate::closed_loop::events::{FSW_DETECTED, cause};
 use crate::closed_loop::flows::Flows;
@@ -19,6 +20,8 @@ pub struct Sample<'a> {
     pub time: f64,
     /// Flight-software mode name.
     pub mode: &'a str,
+    /// The methods the mode flew.
+    pub profile: ModeProfile,
     /// Attitude error roll, pitch, yaw \[rad\].
     pub attitude_error: [f64; 3],
     /// Body rate magnitude [rad/s].
@@ -66,6 +69,8 @@ pub struct ModeStats {
     pub peak_error: Option<[f64; 3]>,
     /// Last error per axis in the mode \[rad\].
     pub final_error: Option<[f64; 3]>,
+    /// The methods the mode flew (the last cycle's).
+    pub profile: ModeProfile,
 }
 
 /// Everything the summary reports, gathered during the run.
@@ -138,6 +143,7 @@ impl Record {
         let settled = s.time - self.mode_entered >= self.settle;
         let stats = self.modes.entry(s.mode.to_owned()).or_default();
         stats.time += dt;
+        stats.profile = s.profile;
         if settled {
             stats.peak_error = Some(peak(stats.peak_error, s.attitude_error));
             stats.final_error = Some(s.attitude_error);
@@ -212,6 +218,7 @@ impl Record {
         self.sample(&Sample {
             time: h.time(),
             mode: h.fsw().mode().name(),
+            profile: h.last_output().telemetry.profile,
             attitude_error: [error.x, error.y, error.z],
             rate: h.plant().body_rate().norm(),
             wheel_speed: speeds,
@@ -230,6 +237,7 @@ mod tests {
         r.sample(&Sample {
             time,
             mode,
+            profile: aocs_fsw::modes::ModeProfile::default(),
             attitude_error: [e, -2.0 * e, 0.0],
             rate: 0.0,
             wheel_speed: &[1.0, -3.0],

@@ -6,6 +6,9 @@
 
 use serde_json::{Map, Value, json};
 
+use aocs_fsw::laws::LawChoice;
+use aocs_fsw::modes::ModeProfile;
+
 use super::record::Record;
 use crate::interrupt::Signal;
 use crate::resolve::Criteria;
@@ -132,6 +135,17 @@ pub struct RunId<'a> {
     pub duration: f64,
 }
 
+/// The methods a mode flew: `law` (with `euler_sequence` for the Euler-angle law),
+/// `estimator` and `actuation`, by their scenario names.
+fn put_profile(m: &mut Map<String, Value>, prefix: &str, p: &ModeProfile) {
+    m.insert(format!("{prefix}law"), json!(p.law.name()));
+    if let LawChoice::EulerAngle(sequence) = p.law {
+        m.insert(format!("{prefix}euler_sequence"), json!(sequence.name()));
+    }
+    m.insert(format!("{prefix}estimator"), json!(p.source.name()));
+    m.insert(format!("{prefix}actuation"), json!(p.actuation.name()));
+}
+
 /// Builds the summary object.
 pub fn build(id: &RunId<'_>, record: &Record, criteria: &Criteria, exit: &ExitReason) -> Map<String, Value> {
     let mut m = Map::new();
@@ -152,6 +166,7 @@ pub fn build(id: &RunId<'_>, record: &Record, criteria: &Criteria, exit: &ExitRe
         m.insert(format!("mode.{name}.time_s"), num(s.time));
         put_axes(&mut m, &format!("mode.{name}."), "peak_error", s.peak_error.unwrap_or([f64::NAN; 3]));
         put_axes(&mut m, &format!("mode.{name}."), "final_error", s.final_error.unwrap_or([f64::NAN; 3]));
+        put_profile(&mut m, &format!("mode.{name}."), &s.profile);
     }
     let transitions: Vec<Value> = record
         .transitions
@@ -239,6 +254,7 @@ mod tests {
             r.sample(&Sample {
                 time: f64::from(i),
                 mode: "normal",
+                profile: aocs_fsw::modes::ModeProfile::default(),
                 attitude_error: [e, 0.0, 0.0],
                 rate: 0.001,
                 wheel_speed: &[100.0],

@@ -5,12 +5,13 @@
 //! a frame has been used.
 
 use aocs_fsw::attitude::{EulerAngles, EulerSequence, Quaternion};
-use aocs_fsw::laws::LawStatus;
+use aocs_fsw::laws::{LawChoice, LawStatus};
+use aocs_fsw::modes::{ModeProfile, SubState};
 use foxglove::messages::log::Level;
 use foxglove::messages::{Quaternion as FoxQuaternion, Timestamp, Vector3 as FoxVector3};
 
 use super::frame::Frame;
-use super::messages::{AttitudeError, Event, FrameTransform, Group, LogLine};
+use super::messages::{AttitudeError, Event, FrameTransform, Group, LogLine, Mode};
 use super::scene;
 use crate::closed_loop::flows::Flows;
 use crate::closed_loop::{Harness, RunEvent};
@@ -108,6 +109,17 @@ fn estimate(h: &Harness, f: &mut Frame) {
     let mode = h.fsw().mode();
     set_text(&mut f.mode.mode, mode.name());
     f.mode.mode_id = i64::from(mode as u8);
+    profile(&mut f.mode, &tm.profile, tm.sub_state);
+}
+
+/// The methods the mode flies and its sub-state, by their scenario names.
+fn profile(m: &mut Mode, p: &ModeProfile, sub_state: SubState) {
+    set_text(&mut m.law, p.law.name());
+    let sequence = if let LawChoice::EulerAngle(s) = p.law { s.name() } else { "" };
+    set_text(&mut m.euler_sequence, sequence);
+    set_text(&mut m.estimator, p.source.name());
+    set_text(&mut m.actuation, p.actuation.name());
+    set_text(&mut m.sub_state, sub_state.name());
 }
 
 const fn status_name(s: LawStatus) -> &'static str {

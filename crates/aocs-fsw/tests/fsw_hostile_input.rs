@@ -64,7 +64,7 @@ fn steps() -> impl Strategy<Value = Steps> {
 
 /// One case: which of [`configs`], the truth of coherent frames, and the steps.
 fn case() -> impl Strategy<Value = (usize, Truth, Steps)> {
-    (0usize..6, truth(), steps())
+    (0..configs().len(), truth(), steps())
 }
 
 fn finite(name: &str, xs: &[f64]) -> Result<(), TestCaseError> {

@@ -39,7 +39,8 @@ pub struct StepOutput {
     /// branch whose latch valve is open).
     #[pyo3(get)]
     commands: Py<PyDict>,
-    /// Telemetry: ``time`` [s], ``mode`` (snake_case), ``time_in_mode`` [s], the estimate
+    /// Telemetry: ``time`` [s], ``mode`` (snake_case), ``time_in_mode`` [s], ``profile``
+    /// (the mode's ``law``, ``source``, ``actuation``), ``sub_state``, the estimate
     /// (``attitude`` scalar-last inertial -> body, ``rate`` [rad/s], ``gyro_bias``
     /// [rad/s], ``attitude_sigma`` [rad], ``gyro_bias_sigma`` [rad/s]), ``target``,
     /// ``error_quaternion``, ``attitude_error`` [rad], ``error_angle`` [rad], ``law`` (the
@@ -97,6 +98,8 @@ fn telemetry_dict<'py>(py: Python<'py>, t: &Telemetry, wheels: usize) -> PyResul
     d.set_item("time", t.time)?;
     d.set_item("mode", t.mode.name())?;
     d.set_item("time_in_mode", t.time_in_mode)?;
+    d.set_item("profile", encode(py, &t.profile)?)?;
+    d.set_item("sub_state", t.sub_state.name())?;
     d.set_item("estimator_initialised", t.estimator_initialised)?;
     d.set_item("attitude", q(py, &t.attitude))?;
     d.set_item("rate", np3(py, &t.rate))?;

@@ -80,6 +80,7 @@ pub fn law_output<'py>(py: Python<'py>, o: &LawOutput) -> PyResult<Bound<'py, Py
         ("derivative", &o.derivative),
         ("rate_feed_forward", &o.rate_feed_forward),
         ("acceleration_feed_forward", &o.acceleration_feed_forward),
+        ("integral", &o.integral),
         ("unsaturated", &o.unsaturated),
         ("torque", &o.torque),
     ] {

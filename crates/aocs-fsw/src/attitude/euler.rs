@@ -38,6 +38,18 @@ impl EulerSequence {
     /// All six sequences.
     pub const ALL: [EulerSequence; 6] = [Self::S123, Self::S132, Self::S213, Self::S231, Self::S312, Self::S321];
 
+    /// The name: the axes in the order applied, `"321"` for [`Self::S321`].
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::S123 => "123",
+            Self::S132 => "132",
+            Self::S213 => "213",
+            Self::S231 => "231",
+            Self::S312 => "312",
+            Self::S321 => "321",
+        }
+    }
+
     /// The axes in the order applied (0 = X, 1 = Y, 2 = Z).
     pub const fn axes(self) -> [usize; 3] {
         match self {

@@ -72,6 +72,11 @@ impl RateEstimator {
         Ok(Self { config, previous: None, stages: None, last: RateEstimate::default() })
     }
 
+    /// The configuration.
+    pub const fn config(&self) -> &RateEstimatorConfig {
+        &self.config
+    }
+
     /// Forgets the measurement history; the next step initialises.
     pub fn reset(&mut self) {
         self.previous = None;

@@ -38,10 +38,14 @@ pub struct AttitudeDetermination {
     last_star_tracker: Option<Quaternion>,
     /// The source the current mode flies.
     source: AttitudeSource,
-    /// The sensor-only estimate (star-tracker attitude propagated between samples).
+    /// Whether the sensor-only state is kept.
+    keeps_sensed: bool,
+    /// The sensor-only estimate (attitude fixes propagated between them).
     sensed: Option<SensedState>,
-    /// Time of the last valid star-tracker sample \[s\].
-    tracker_time: Option<f64>,
+    /// Time of the last star-tracker sample \[s\].
+    fix_time: Option<f64>,
+    /// No star-tracker sample for longer than the rate filter's gap.
+    tracking_lost: bool,
     /// The §7.2.6 rate filter, when a mode flies [`AttitudeSource::Gyroless`].
     rate_filter: Option<RateEstimator>,
 }
@@ -61,10 +65,17 @@ impl AttitudeDetermination {
     ///
     /// # Errors
     /// See [`Mekf::try_new`].
+    /// The sensor-only state is kept when `sensed` (some mode flies a sensor-only
+    /// source), and the rate filter built when `rate_filter` is given (some mode flies
+    /// [`AttitudeSource::Gyroless`]).
+    ///
     /// # Errors
-    /// See [`Mekf::try_new`] and [`RateEstimator::try_new`] (the rate filter is built
-    /// when `rate_filter` is given: some mode flies [`AttitudeSource::Gyroless`]).
-    pub fn try_new(config: EstimatorConfig, rate_filter: Option<RateEstimatorConfig>) -> Result<Self, ConfigError> {
+    /// See [`Mekf::try_new`] and [`RateEstimator::try_new`].
+    pub fn try_new(
+        config: EstimatorConfig,
+        sensed: bool,
+        rate_filter: Option<RateEstimatorConfig>,
+    ) -> Result<Self, ConfigError> {
         Ok(Self {
             filter: Mekf::try_new(config.mekf)?,
             config,
@@ -72,8 +83,10 @@ impl AttitudeDetermination {
             rate: Vector3::zeros(),
             last_star_tracker: None,
             source: AttitudeSource::Mekf,
+            keeps_sensed: sensed,
             sensed: None,
-            tracker_time: None,
+            fix_time: None,
+            tracking_lost: false,
             rate_filter: rate_filter.map(RateEstimator::try_new).transpose()?,
         })
     }
@@ -88,7 +101,8 @@ impl AttitudeDetermination {
     pub const fn initialised(&self) -> bool {
         match self.source {
             AttitudeSource::Mekf => self.initialised,
-            AttitudeSource::Gyroless | AttitudeSource::Direct => self.sensed.is_some(),
+            AttitudeSource::Gyroless => self.sensed.is_some() && !self.tracking_lost,
+            AttitudeSource::Direct => self.sensed.is_some(),
         }
     }
 
@@ -104,6 +118,7 @@ impl AttitudeDetermination {
     /// sample), the differentiated star tracker, or the gyro as measured.
     pub fn rate(&self) -> Vector3 {
         match (self.source, &self.sensed) {
+            (AttitudeSource::Gyroless, Some(_)) if self.tracking_lost => Vector3::zeros(),
             (AttitudeSource::Gyroless, Some(s)) => s.differentiated,
             (AttitudeSource::Direct, Some(s)) => s.gyro,
             _ => self.rate,
@@ -140,7 +155,9 @@ impl AttitudeDetermination {
         }
         self.last_star_tracker = tracker;
         self.filter.propagate(&(self.rate + self.filter.bias()), checked.dt);
-        self.sense(checked);
+        if self.keeps_sensed {
+            self.sense(checked);
+        }
         if !self.initialised {
             self.initialise(checked);
             return UpdatesUsed::default();
@@ -148,60 +165,55 @@ impl AttitudeDetermination {
         self.update(checked)
     }
 
-    /// The sensor-only state: a valid star-tracker sample replaces the attitude, which
-    /// is otherwise propagated on the source's rate; the differentiated rate passes the
-    /// §7.2.6 filter on every sample.
+    /// The sensor-only state: a star-tracker sample replaces the attitude, which is
+    /// otherwise propagated on the source's rate; the samples pass the §7.2.6 rate
+    /// filter. (A TRIAD fix is not used: its coarse-sensor noise, differentiated, would
+    /// swamp the filter tuned for the star tracker.)
     fn sense(&mut self, checked: &CheckedFrame) {
         let f = &checked.frame;
-        let differentiated = match (self.rate_filter.as_mut(), f.star_tracker.valid) {
-            (Some(r), true) => {
-                let dt = self.tracker_time.map_or(0.0, |t| f.time - t);
-                Some(r.step(&f.star_tracker.value, dt))
+        let fix = f.star_tracker.valid.then_some(f.star_tracker.value);
+        let differentiated = match (self.rate_filter.as_mut(), fix) {
+            (Some(r), Some(q)) => {
+                let dt = self.fix_time.map_or(0.0, |t| f.time - t);
+                Some(r.step(&q, dt))
             }
             _ => None,
         };
-        if f.star_tracker.valid {
-            self.tracker_time = Some(f.time);
+        if fix.is_some() {
+            self.fix_time = Some(f.time);
         }
+        // Past the filter's gap the differentiated rate is not known: the gyroless
+        // source has no attitude to fly (rather than a stale rate to act on).
+        self.tracking_lost = match (self.fix_time, self.rate_filter.as_ref()) {
+            (Some(t), Some(r)) => f.time - t > r.config().max_gap,
+            _ => false,
+        };
+        let gyro = f.gyro.valid.then_some(f.gyro.value);
         let Some(s) = self.sensed.as_mut() else {
-            if f.star_tracker.valid {
-                let gyro = if f.gyro.valid { f.gyro.value } else { Vector3::zeros() };
-                self.sensed =
-                    Some(SensedState { attitude: f.star_tracker.value, gyro, differentiated: Vector3::zeros() });
-            }
+            self.sensed = fix.map(|attitude| SensedState {
+                attitude,
+                gyro: gyro.unwrap_or_default(),
+                differentiated: Vector3::zeros(),
+            });
             return;
         };
-        if f.gyro.valid {
-            s.gyro = f.gyro.value;
+        if let Some(g) = gyro {
+            s.gyro = g;
         }
         if let Some(e) = differentiated.filter(|e| e.status == RateStatus::Valid) {
             s.differentiated = e.rate;
         }
-        s.attitude = if f.star_tracker.valid {
-            f.star_tracker.value
-        } else {
-            let rate = if self.source == AttitudeSource::Direct { s.gyro } else { s.differentiated };
-            propagate(&s.attitude, &rate, checked.dt)
+        s.attitude = match fix {
+            Some(q) => q,
+            None => {
+                let rate = if self.source == AttitudeSource::Direct { s.gyro } else { s.differentiated };
+                propagate(&s.attitude, &rate, checked.dt)
+            }
         };
     }
 
     fn initialise(&mut self, checked: &CheckedFrame) {
-        let f = &checked.frame;
-        let fix = if f.star_tracker.valid {
-            Some(f.star_tracker.value)
-        } else {
-            let nav = f.navigation.value;
-            let sun = if f.sun.valid { Some(f.sun.value) } else { f.coarse_sun.valid.then_some(f.coarse_sun.value) };
-            let earth = f.earth.valid.then(|| nadir_from_angles(&f.earth.value)).flatten();
-            let nadir = (-nav.position).try_normalize(1.0);
-            match (sun, f.navigation.valid, f.magnetometer.valid, earth.zip(nadir)) {
-                (Some(s), true, true, _) => triad(&s, &f.magnetometer.value, &nav.sun_direction, &nav.magnetic_field),
-                // Sun and earth (the GEO missions, Sidi §1.2: no magnetometer or star tracker).
-                (Some(s), true, false, Some((e, n))) => triad(&s, &e, &nav.sun_direction, &n),
-                _ => None,
-            }
-        };
-        if let Some(q) = fix {
+        if let Some(q) = attitude_fix(checked) {
             self.filter.reset(q, self.filter.bias());
             self.initialised = true;
         }
@@ -246,5 +258,24 @@ impl AttitudeDetermination {
         }
         let [star_tracker, sun, earth, magnetometer] = flags;
         UpdatesUsed { star_tracker, sun, earth, magnetometer, gated: used.gated, star_tracker_gated }
+    }
+}
+
+/// An absolute attitude from this cycle's sensors: the star tracker, else TRIAD on the
+/// sun and the magnetometer, or on the sun and the earth sensor (the GEO missions,
+/// Sidi §1.2: no magnetometer or star tracker).
+fn attitude_fix(checked: &CheckedFrame) -> Option<Quaternion> {
+    let f = &checked.frame;
+    if f.star_tracker.valid {
+        return Some(f.star_tracker.value);
+    }
+    let nav = f.navigation.value;
+    let sun = if f.sun.valid { Some(f.sun.value) } else { f.coarse_sun.valid.then_some(f.coarse_sun.value) };
+    let earth = f.earth.valid.then(|| nadir_from_angles(&f.earth.value)).flatten();
+    let nadir = (-nav.position).try_normalize(1.0);
+    match (sun, f.navigation.valid, f.magnetometer.valid, earth.zip(nadir)) {
+        (Some(s), true, true, _) => triad(&s, &f.magnetometer.value, &nav.sun_direction, &nav.magnetic_field),
+        (Some(s), true, false, Some((e, n))) => triad(&s, &e, &nav.sun_direction, &n),
+        _ => None,
     }
 }

@@ -148,7 +148,12 @@ impl Fsw {
         let spin = config.spin.map(|s| SpinControl::try_new(s, config.inertia.z)).transpose()?;
         Ok(Self {
             manager: ModeManager::try_new(config.sequence)?,
-            estimator: AttitudeDetermination::try_new(config.estimator, gyroless_filter(&config))?,
+            estimator: AttitudeDetermination::try_new(
+                config.estimator,
+                flies_source(&config, |s| s != AttitudeSource::Mekf),
+                flies_source(&config, |s| s == AttitudeSource::Gyroless)
+                    .then_some(config.profile_parameters.rate_filter),
+            )?,
             guidance,
             law,
             bdot,
@@ -531,12 +536,10 @@ pub(super) fn pointing_law(
     AttitudeLaw::try_new(choice, law, config.profile_parameters.integral)
 }
 
-/// The rate filter of the `gyroless` source, if an enabled mode flies it.
-fn gyroless_filter(config: &FswConfig) -> Option<crate::estimation::RateEstimatorConfig> {
-    let flies = |m: &ModeId| {
-        config.sequence.is_enabled(*m) && config.sequence.rules(*m).profile.source == AttitudeSource::Gyroless
-    };
-    ModeId::ALL.iter().any(flies).then_some(config.profile_parameters.rate_filter)
+/// Whether an enabled mode flies a source that `pick` selects.
+fn flies_source(config: &FswConfig, pick: impl Fn(AttitudeSource) -> bool) -> bool {
+    let seq = &config.sequence;
+    ModeId::ALL.iter().any(|&m| seq.is_enabled(m) && pick(seq.rules(m).profile.source))
 }
 
 fn validate_table(config: &FswConfig, table: &ParameterTable) -> Result<(), ConfigError> {

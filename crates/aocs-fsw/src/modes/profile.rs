@@ -93,6 +93,18 @@ pub enum SubState {
     EarthSearch = 3,
 }
 
+impl SubState {
+    /// The telemetry name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Nominal => "nominal",
+            Self::SunSearch => "sun_search",
+            Self::SunHold => "sun_hold",
+            Self::EarthSearch => "earth_search",
+        }
+    }
+}
+
 /// The controller in charge of a mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Controller {
