@@ -103,6 +103,43 @@ fn large_logs_are_chunked_with_a_chunk_index_each() {
 }
 
 #[test]
+fn every_message_is_listed_in_the_chunk_and_message_indexes() {
+    let bytes = write_log(12_000);
+    let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+    let mut found = 0;
+    for chunk in &summary.chunk_indexes {
+        let indexes = summary.read_message_indexes(&bytes, chunk).unwrap();
+        let listed = chunk.message_index_offsets.len();
+        assert_eq!(indexes.len(), listed, "one message index per channel of the chunk");
+        for (channel, entries) in &indexes {
+            // The first and the last (each seek decompresses the chunk).
+            for entry in entries.iter().take(1).chain(entries.last()) {
+                let message = summary.seek_message(&bytes, chunk, entry).unwrap();
+                assert_eq!((message.channel.id, message.log_time), (channel.id, entry.log_time));
+            }
+            found += entries.len();
+        }
+    }
+    assert_eq!(found, read_mcap(&bytes).messages.values().map(Vec::len).sum::<usize>());
+}
+
+/// The CRC (little-endian `uint32`) stored at `at` in `bytes`.
+fn crc_at(bytes: &[u8], at: usize) -> u32 {
+    u32::from_le_bytes(bytes[at..at + 4].try_into().unwrap())
+}
+
+#[test]
+fn data_and_summary_crcs_match() {
+    let bytes = write_log(3_000);
+    let footer = bytes.len() - 8 - 29;
+    let summary_start = u64::from_le_bytes(bytes[footer + 9..footer + 17].try_into().unwrap()) as usize;
+    let data_end = summary_start - 13;
+    assert_eq!(bytes[data_end], 0x0F, "data end record before the summary");
+    assert_eq!(crc_at(&bytes, data_end + 9), crc32fast::hash(&bytes[..data_end]));
+    assert_eq!(crc_at(&bytes, footer + 25), crc32fast::hash(&bytes[summary_start..footer + 25]));
+}
+
+#[test]
 fn scenario_is_attached_and_seed_and_version_are_metadata() {
     let c = read_mcap(&write_log(1));
     assert_eq!(c.attachments["configs/t.toml"], SCENARIO.as_bytes());

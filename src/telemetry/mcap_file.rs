@@ -135,21 +135,30 @@ struct ChannelRecord {
     encoding: String,
 }
 
-/// Where a chunk and its message indexes are, for its chunk index.
-#[derive(Debug, Clone)]
+/// Where a chunk and its message indexes are, for its chunk index (the message index
+/// offsets are in [`McapFile`]'s `index_offsets`). Kept for every chunk until the summary
+/// is written: 56 bytes, plus 8 per channel in `index_offsets`, and no allocation of its
+/// own, so memory grows by about 220 bytes per chunk at twenty channels.
+#[derive(Debug, Clone, Copy)]
 struct ChunkEntry {
     start_time: u64,
     end_time: u64,
     offset: u64,
     length: u64,
-    /// Channel id and file offset of its message index record.
-    index_offsets: Vec<(u16, u64)>,
     index_length: u64,
     compressed_size: u64,
     uncompressed_size: u64,
 }
 
-/// The output stream with its position and the CRC of everything written.
+/// (channel id, offset) of the message index records among one chunk's `offsets` (by
+/// channel id, zero for a channel without a message in the chunk).
+fn index_entries(offsets: &[u64]) -> Vec<(u16, u64)> {
+    let ids = (0..=u16::MAX).zip(offsets.iter().copied());
+    ids.filter(|(_, offset)| *offset > 0).collect()
+}
+
+/// The output stream with its position and the CRC of what was written: of everything
+/// up to the data end record, then of the summary section on.
 struct Output<W: Write> {
     w: W,
     position: u64,
@@ -185,6 +194,10 @@ pub struct McapFile<W: Write> {
     schemas: Vec<SchemaRecord>,
     channels: Vec<ChannelRecord>,
     chunks: Vec<ChunkEntry>,
+    /// File offset of each chunk's message index record of each channel, chunk after
+    /// chunk, by channel id within a chunk; zero for a channel without a message in the
+    /// chunk (offset zero is the magic).
+    index_offsets: Vec<u64>,
     /// (offset, length, log time, create time, data size, name, media type).
     attachments: Vec<(u64, u64, u64, u64, u64, String, String)>,
     /// (offset, length, name).
@@ -225,6 +238,7 @@ impl<W: Write> McapFile<W> {
             schemas: Vec::new(),
             channels: Vec::new(),
             chunks: Vec::new(),
+            index_offsets: Vec::new(),
             attachments: Vec::new(),
             metadata: Vec::new(),
             counts: Vec::new(),
@@ -260,11 +274,15 @@ impl<W: Write> McapFile<W> {
     }
 
     /// Adds a channel of `topic` with schema `schema_id` and message encoding `encoding`;
-    /// returns its id.
+    /// returns its id. Every channel is added before the first message (the chunk index
+    /// rows have one offset per channel).
     ///
     /// # Errors
-    /// An I/O failure.
+    /// A message was written already, or an I/O failure.
     pub fn add_channel(&mut self, schema_id: u16, topic: &str, encoding: &str) -> io::Result<u16> {
+        if self.chunk.times.is_some() || !self.chunks.is_empty() {
+            return Err(io::Error::other("channels are added before the first message"));
+        }
         let id = u16::try_from(self.channels.len()).map_err(|_| io::Error::other("too many channels"))?;
         let c = ChannelRecord { id, schema_id, topic: topic.to_owned(), encoding: encoding.to_owned() };
         self.out.write(&record(op::CHANNEL, &Self::channel_body(&c)))?;
@@ -377,29 +395,13 @@ impl<W: Write> McapFile<W> {
         self.compressed = compressed;
         written?;
         let length = self.out.position - offset;
-        let mut index_offsets = Vec::new();
         let index_start = self.out.position;
-        for (id, entries) in self.chunk.index.iter_mut().enumerate() {
-            if entries.is_empty() {
-                continue;
-            }
-            let mut b = Body::default();
-            let mut tuples = Body::default();
-            for (t, o) in entries.iter() {
-                tuples.u64(*t).u64(*o);
-            }
-            let id = u16::try_from(id).unwrap_or(u16::MAX);
-            b.u16(id).bytes32(&tuples.0);
-            index_offsets.push((id, self.out.position));
-            self.out.write(&record(op::MESSAGE_INDEX, &b))?;
-            entries.clear();
-        }
+        self.write_message_indexes()?;
         self.chunks.push(ChunkEntry {
             start_time,
             end_time,
             offset,
             length,
-            index_offsets,
             index_length: self.out.position - index_start,
             compressed_size: self.compressed.len() as u64,
             uncompressed_size,
@@ -410,56 +412,55 @@ impl<W: Write> McapFile<W> {
         Ok(())
     }
 
-    /// The summary section's records from `start` on, grouped by opcode, and the summary
-    /// offsets of the groups.
-    fn summary(&self, start: u64) -> (Vec<u8>, Vec<u8>) {
-        let mut summary = Vec::new();
+    /// Writes the message index record of each channel with messages in the chunk,
+    /// appends the chunk's row of `index_offsets` and empties the chunk's index.
+    fn write_message_indexes(&mut self) -> io::Result<()> {
+        for (id, entries) in (0..=u16::MAX).zip(self.chunk.index.iter_mut()) {
+            if entries.is_empty() {
+                self.index_offsets.push(0);
+                continue;
+            }
+            let mut tuples = Body::default();
+            for (t, o) in entries.iter() {
+                tuples.u64(*t).u64(*o);
+            }
+            self.index_offsets.push(self.out.position);
+            self.out.write(&record(op::MESSAGE_INDEX, Body::default().u16(id).bytes32(&tuples.0)))?;
+            entries.clear();
+        }
+        Ok(())
+    }
+
+    /// Writes the summary section, its records grouped by opcode, straight to the file (no
+    /// copy of it is held); returns the summary offset records of the groups.
+    fn write_summary(&mut self) -> io::Result<Vec<u8>> {
         let mut offsets = Vec::new();
-        let mut group = |op: u8, records: Vec<Vec<u8>>, summary: &mut Vec<u8>| {
-            if records.is_empty() {
-                return;
-            }
-            let group_start = start + summary.len() as u64;
-            let before = summary.len();
-            for r in records {
-                summary.extend_from_slice(&r);
-            }
-            let mut b = Body::default();
-            b.u8(op).u64(group_start).u64((summary.len() - before) as u64);
-            offsets.extend_from_slice(&record(op::SUMMARY_OFFSET, &b));
-        };
-        group(
-            op::SCHEMA,
-            self.schemas.iter().map(|s| record(op::SCHEMA, &Self::schema_body(s))).collect(),
-            &mut summary,
-        );
-        group(
-            op::CHANNEL,
-            self.channels.iter().map(|c| record(op::CHANNEL, &Self::channel_body(c))).collect(),
-            &mut summary,
-        );
-        group(op::STATISTICS, vec![record(op::STATISTICS, &self.statistics())], &mut summary);
-        let chunk_indexes = self.chunks.iter().map(|c| record(op::CHUNK_INDEX, &self.chunk_index(c))).collect();
-        group(op::CHUNK_INDEX, chunk_indexes, &mut summary);
-        let attachment_indexes = self
-            .attachments
+        let schemas = self.schemas.iter().map(|s| record(op::SCHEMA, &Self::schema_body(s)));
+        write_group(&mut self.out, op::SCHEMA, schemas, &mut offsets)?;
+        let channels = self.channels.iter().map(|c| record(op::CHANNEL, &Self::channel_body(c)));
+        write_group(&mut self.out, op::CHANNEL, channels, &mut offsets)?;
+        let statistics = record(op::STATISTICS, &self.statistics());
+        write_group(&mut self.out, op::STATISTICS, [statistics], &mut offsets)?;
+        let compression = self.compression;
+        let rows = self.index_offsets.chunks_exact(self.channels.len().max(1));
+        let chunk_indexes = self
+            .chunks
             .iter()
-            .map(|(offset, length, log_time, create_time, size, name, media)| {
+            .zip(rows)
+            .map(|(c, offsets)| record(op::CHUNK_INDEX, &chunk_index(c, offsets, compression)));
+        write_group(&mut self.out, op::CHUNK_INDEX, chunk_indexes, &mut offsets)?;
+        let attachment_indexes =
+            self.attachments.iter().map(|(offset, length, log_time, create_time, size, name, media)| {
                 let mut b = Body::default();
                 b.u64(*offset).u64(*length).u64(*log_time).u64(*create_time).u64(*size).string(name).string(media);
                 record(op::ATTACHMENT_INDEX, &b)
-            })
-            .collect();
-        group(op::ATTACHMENT_INDEX, attachment_indexes, &mut summary);
-        let metadata_indexes = self
-            .metadata
-            .iter()
-            .map(|(offset, length, name)| {
-                record(op::METADATA_INDEX, Body::default().u64(*offset).u64(*length).string(name))
-            })
-            .collect();
-        group(op::METADATA_INDEX, metadata_indexes, &mut summary);
-        (summary, offsets)
+            });
+        write_group(&mut self.out, op::ATTACHMENT_INDEX, attachment_indexes, &mut offsets)?;
+        let metadata_indexes = self.metadata.iter().map(|(offset, length, name)| {
+            record(op::METADATA_INDEX, Body::default().u64(*offset).u64(*length).string(name))
+        });
+        write_group(&mut self.out, op::METADATA_INDEX, metadata_indexes, &mut offsets)?;
+        Ok(offsets)
     }
 
     fn statistics(&self) -> Body {
@@ -478,20 +479,6 @@ impl<W: Write> McapFile<W> {
         b
     }
 
-    fn chunk_index(&self, c: &ChunkEntry) -> Body {
-        let mut b = Body::default();
-        b.u64(c.start_time)
-            .u64(c.end_time)
-            .u64(c.offset)
-            .u64(c.length)
-            .id_map(&c.index_offsets)
-            .u64(c.index_length)
-            .string(self.compression.name())
-            .u64(c.compressed_size)
-            .u64(c.uncompressed_size);
-        b
-    }
-
     /// Writes the last chunk, the data end, the summary section, the summary offsets,
     /// the footer and the closing magic, and returns the stream (flushed).
     ///
@@ -499,22 +486,60 @@ impl<W: Write> McapFile<W> {
     /// An I/O failure.
     pub fn finish(mut self) -> io::Result<W> {
         self.flush_chunk()?;
-        let crc = self.out.crc.clone().finalize();
+        let crc = std::mem::take(&mut self.out.crc).finalize();
         self.out.write(&record(op::DATA_END, Body::default().u32(crc)))?;
+        // From here on the CRC is the summary CRC: summary section to the footer's
+        // summary offset start.
+        self.out.crc = crc32fast::Hasher::new();
         let summary_start = self.out.position;
-        let (summary, offsets) = self.summary(summary_start);
-        let offsets_start = summary_start + summary.len() as u64;
-        let mut tail = summary;
-        tail.extend_from_slice(&offsets);
-        tail.push(op::FOOTER);
-        tail.extend_from_slice(&20u64.to_le_bytes());
-        tail.extend_from_slice(&summary_start.to_le_bytes());
-        tail.extend_from_slice(&offsets_start.to_le_bytes());
-        let summary_crc = crc32fast::hash(&tail);
-        tail.extend_from_slice(&summary_crc.to_le_bytes());
-        tail.extend_from_slice(MAGIC);
-        self.out.write(&tail)?;
+        let offsets = self.write_summary()?;
+        let offsets_start = self.out.position;
+        let mut footer = offsets;
+        footer.push(op::FOOTER);
+        footer.extend_from_slice(&20u64.to_le_bytes());
+        footer.extend_from_slice(&summary_start.to_le_bytes());
+        footer.extend_from_slice(&offsets_start.to_le_bytes());
+        self.out.write(&footer)?;
+        let summary_crc = std::mem::take(&mut self.out.crc).finalize();
+        self.out.w.write_all(&summary_crc.to_le_bytes())?;
+        self.out.w.write_all(MAGIC)?;
         self.out.w.flush()?;
         Ok(self.out.w)
     }
+}
+
+/// Writes `records` as the summary group of opcode `op` (nothing for none) and appends
+/// its summary offset record to `offsets`.
+fn write_group<W: Write>(
+    out: &mut Output<W>,
+    op: u8,
+    records: impl IntoIterator<Item = Vec<u8>>,
+    offsets: &mut Vec<u8>,
+) -> io::Result<()> {
+    let start = out.position;
+    for r in records {
+        out.write(&r)?;
+    }
+    if out.position > start {
+        let mut b = Body::default();
+        b.u8(op).u64(start).u64(out.position - start);
+        offsets.extend_from_slice(&record(op::SUMMARY_OFFSET, &b));
+    }
+    Ok(())
+}
+
+/// The chunk index record's body for `c`, with its message index `offsets` (by channel
+/// id) and compressed with `compression`.
+fn chunk_index(c: &ChunkEntry, offsets: &[u64], compression: Compression) -> Body {
+    let mut b = Body::default();
+    b.u64(c.start_time)
+        .u64(c.end_time)
+        .u64(c.offset)
+        .u64(c.length)
+        .id_map(&index_entries(offsets))
+        .u64(c.index_length)
+        .string(compression.name())
+        .u64(c.compressed_size)
+        .u64(c.uncompressed_size);
+    b
 }
