@@ -9,6 +9,7 @@ use super::messages::{
     self, Applied, AttitudeError, Commands, EarthSensor, Estimate, Event, Flex, FrameTransform, Group, Gyro, Law,
     LogLine, Magnetometer, Mode, SceneUpdate, StarTracker, SunSensor, TruthAttitude, TruthOrbit, Wheels,
 };
+use super::scene::SceneEncoder;
 use super::writer::{McapLog, TelemetryError};
 
 /// The messages of one step, by group.
@@ -69,11 +70,12 @@ impl Frame {
         self.events.is_empty() && !self.due.contains(&true)
     }
 
-    /// Writes the events, then every due group's channels, in channel order.
+    /// Writes the events, then every due group's channels, in channel order (`/scene`
+    /// through `scene`).
     ///
     /// # Errors
     /// A telemetry write failure.
-    pub fn write<W: Write>(&self, log: &mut McapLog<W>) -> Result<(), TelemetryError> {
+    pub fn write<W: Write>(&self, log: &mut McapLog<W>, scene: &mut SceneEncoder) -> Result<(), TelemetryError> {
         for (t, event, line) in &self.events {
             log.log(messages::FSW_EVENTS, *t, event)?;
             log.log(messages::LOG, *t, line)?;
@@ -85,7 +87,10 @@ impl Frame {
             log.log(messages::TRUTH_ORBIT, t, &self.orbit)?;
             log.log(messages::TRUTH_FLEX, t, &self.flex)?;
             log.log(messages::TF, t, &self.tf)?;
-            log.log(messages::SCENE, t, &self.scene)?;
+            log.log_encoded(messages::SCENE, t, |buffer| {
+                scene.encode(&self.scene, buffer);
+                Ok(())
+            })?;
         }
         if self.is_due(Group::Sensors) {
             log.log(messages::SENSOR_GYRO, t, &self.gyro)?;

@@ -12,6 +12,7 @@ use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
 use super::frame::Frame;
+use super::scene::SceneEncoder;
 use super::writer::{McapLog, TelemetryError};
 
 /// Frames per batch: one hand-over (and at most one wake-up of the writer) per this many
@@ -53,9 +54,10 @@ fn write_batches<W: Write>(
     batches: &Receiver<Batch>,
     back: &SyncSender<Batch>,
 ) -> Result<W, TelemetryError> {
+    let mut scene = SceneEncoder::default();
     while let Ok(mut batch) = batches.recv() {
         for frame in batch.frames.iter().take(batch.used) {
-            frame.write(&mut log)?;
+            frame.write(&mut log, &mut scene)?;
         }
         batch.used = 0;
         // The simulation side may be gone already; the batch is then just dropped.

@@ -3,7 +3,8 @@
 //! sun and nadir directions (in `inertial`), as arrows from the origin.
 //!
 //! Every message carries both entities whole, so a panel that seeks to any time shows
-//! them; the entities are built once and only their poses change.
+//! them; the entities are built once and only their poses change, and [`SceneEncoder`]
+//! encodes the body axes, the same in every message but for the timestamp, once.
 
 use foxglove::messages::{ArrowPrimitive, Color, Pose, Quaternion, SceneEntity, SceneUpdate, Timestamp, Vector3};
 
@@ -11,6 +12,9 @@ use foxglove::messages::{ArrowPrimitive, Color, Pose, Quaternion, SceneEntity, S
 pub const INERTIAL: &str = "inertial";
 /// The body frame's id (the child of `/tf`).
 pub const BODY: &str = "body";
+
+/// The id of the body-axes entity.
+const AXES_ID: &str = "body_axes";
 
 /// Length of a body-axis arrow \[m\] (the 3D panel's unit).
 const AXIS_LENGTH: f64 = 1.0;
@@ -66,7 +70,7 @@ fn build() -> SceneUpdate {
     ];
     SceneUpdate {
         deletions: Vec::new(),
-        entities: vec![entity("body_axes", BODY, axes), entity("sun_nadir", INERTIAL, directions)],
+        entities: vec![entity(AXES_ID, BODY, axes), entity("sun_nadir", INERTIAL, directions)],
     }
 }
 
@@ -88,6 +92,54 @@ pub fn update(scene: &mut SceneUpdate, stamp: Timestamp, sun: &nalgebra::Vector3
     }
 }
 
+/// Encodes `/scene` payloads into the bytes prost gives for the [`SceneUpdate`], with the
+/// body-axes entity's encoding reused while it stays the same but for its timestamp
+/// (protobuf field 1, encoded first, so the rest of the entity's bytes stay).
+#[derive(Debug, Default)]
+pub struct SceneEncoder {
+    /// The body-axes entity without its timestamp, and its encoding.
+    axes: Option<(SceneEntity, Vec<u8>)>,
+}
+
+impl SceneEncoder {
+    /// Appends the encoding of `scene` to `buf`.
+    pub fn encode(&mut self, scene: &SceneUpdate, buf: &mut Vec<u8>) {
+        use prost::encoding::{WireType, encode_key, encode_varint, message};
+        message::encode_repeated(1, &scene.deletions, buf);
+        for e in &scene.entities {
+            let Some(rest) = self.rest_of(e) else {
+                message::encode(2, e, buf);
+                continue;
+            };
+            let stamp_len = e.timestamp.as_ref().map_or(0, |t| message::encoded_len(1, t));
+            encode_key(2, WireType::LengthDelimited, buf);
+            encode_varint((stamp_len + rest.len()) as u64, buf);
+            if let Some(t) = &e.timestamp {
+                message::encode(1, t, buf);
+            }
+            buf.extend_from_slice(rest);
+        }
+    }
+
+    /// For the body-axes entity `e`, its encoding without the timestamp (encoded anew when
+    /// it differs from the one before but for the timestamp); `None` for other entities.
+    fn rest_of(&mut self, e: &SceneEntity) -> Option<&[u8]> {
+        if e.id != AXES_ID {
+            return None;
+        }
+        let same = self.axes.as_mut().is_some_and(|(axes, _)| {
+            axes.timestamp = e.timestamp;
+            axes == e
+        });
+        if !same {
+            let axes = SceneEntity { timestamp: None, ..e.clone() };
+            let bytes = prost::Message::encode_to_vec(&axes);
+            self.axes = Some((axes, bytes));
+        }
+        self.axes.as_ref().map(|(_, bytes)| bytes.as_slice())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -95,6 +147,22 @@ mod tests {
     fn rotate(q: &Quaternion, v: &nalgebra::Vector3<f64>) -> nalgebra::Vector3<f64> {
         let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z));
         q * v
+    }
+
+    #[test]
+    fn encoding_is_prost_s() {
+        let mut encoder = SceneEncoder::default();
+        let mut scene = SceneUpdate::default();
+        for i in 0..3_u32 {
+            let sun = nalgebra::Vector3::new(1.0, f64::from(i), 0.5);
+            update(&mut scene, Timestamp::new(i, 999_999 * i), &sun, &nalgebra::Vector3::z());
+            if i == 2 {
+                scene.entities[0].arrows.pop();
+            }
+            let mut bytes = Vec::new();
+            encoder.encode(&scene, &mut bytes);
+            assert_eq!(bytes, prost::Message::encode_to_vec(&scene), "message {i}");
+        }
     }
 
     #[test]

@@ -149,9 +149,23 @@ impl<W: Write> McapLog<W> {
     /// # Errors
     /// An I/O or encoding failure, or a log already finished.
     pub fn log<M: Payload>(&mut self, channel: Channel<M>, time_s: f64, message: &M) -> Result<(), TelemetryError> {
+        self.log_encoded(channel, time_s, |buffer| message.encode(buffer))
+    }
+
+    /// Logs on `channel` at simulation time `time_s` \[s\] the payload `encode` appends to
+    /// the buffer it is given (an `M` encoded some other way than [`prost::Message::encode`]).
+    ///
+    /// # Errors
+    /// An I/O or encoding failure, or a log already finished.
+    pub fn log_encoded<M: Payload>(
+        &mut self,
+        channel: Channel<M>,
+        time_s: f64,
+        encode: impl FnOnce(&mut Vec<u8>) -> Result<(), prost::EncodeError>,
+    ) -> Result<(), TelemetryError> {
         let file = self.file.as_mut().ok_or(TelemetryError::Finished)?;
         self.buffer.clear();
-        message.encode(&mut self.buffer)?;
+        encode(&mut self.buffer)?;
         let index = channel.topic as usize;
         file.write_message(self.channels[index], self.counts[index], log_time_ns(time_s), &self.buffer)?;
         self.counts[index] += 1;
