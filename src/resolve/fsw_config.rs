@@ -2,6 +2,7 @@
 //! SI [`FswConfig`] ([`fsw_config`]) and checked by `Fsw::try_new` ([`build`]).
 
 use aocs_fsw::Vector3;
+use aocs_fsw::actuation::PwmLaw;
 use aocs_fsw::actuation::{BdotConfig, WheelSaturation, WheelSetConfig};
 use aocs_fsw::attitude::EulerSequence;
 use aocs_fsw::capacity::{MAX_TRANSITIONS_PER_MODE, MAX_WHEELS};
@@ -10,11 +11,11 @@ use aocs_fsw::fsw::{
     EstimatorConfig, Fsw, FswConfig, InputLimits, PointingConfig, ProfileParameters, RateDampingConfig, SlewLimits,
     SunPointingConfig, UnloadingConfig, WheelsConfig,
 };
-use aocs_fsw::laws::{IntegralConfig, LawChoice};
+use aocs_fsw::laws::{FilteredPdConfig, IntegralConfig, LawChoice};
 use aocs_fsw::modes::fdir::{DropoutConfig, FdirConfig, MonitorConfig};
 use aocs_fsw::modes::{
     Actuation, AttitudeSource, Fault, FaultFlags, Guard, ModeId, ModeProfile, ModeRules, Sensor, SensorStatus,
-    SequenceConfig, Timeout, Transition,
+    SequenceConfig, ThrusterModulation, Timeout, Transition,
 };
 use aocs_fsw::momentum::{MagneticUnloadingConfig, NullSpaceTarget, UnloadTriggerConfig};
 use aocs_fsw::slew::ThreeAxisTimeOptimalConfig;
@@ -146,6 +147,7 @@ fn profile(path: &KeyPath, r: &edge_fsw::ModeRules) -> Result<ModeProfile, Failu
         (Law::EulerAxis, None) => LawChoice::EulerAxis,
         (Law::Pid, None) => LawChoice::Pid,
         (Law::TimeOptimal, None) => LawChoice::TimeOptimal,
+        (Law::FilteredPd, None) => LawChoice::FilteredPd,
     };
     let source = match r.estimator {
         Source::Mekf => AttitudeSource::Mekf,
@@ -157,7 +159,12 @@ fn profile(path: &KeyPath, r: &edge_fsw::ModeRules) -> Result<ModeProfile, Failu
         A::Wheels => Actuation::Wheels,
         A::Thrusters => Actuation::Thrusters,
     };
-    Ok(ModeProfile { law, source, actuation })
+    let thrusters = match r.thrusters {
+        edge_fsw::ThrusterModulation::Pwpf => ThrusterModulation::Pwpf,
+        edge_fsw::ThrusterModulation::Pwm => ThrusterModulation::Pwm,
+        edge_fsw::ThrusterModulation::FourThruster => ThrusterModulation::FourThruster,
+    };
+    Ok(ModeProfile { law, source, actuation, thrusters })
 }
 
 fn euler_sequence(s: edge_fsw::Sequence) -> EulerSequence {
@@ -363,6 +370,14 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
         profile_parameters: ProfileParameters {
             integral: IntegralConfig { zero: f.pid.integral_zero_rad_s, limit_fraction: f.pid.integral_limit_fraction },
             rate_filter: RateEstimatorConfig { bandwidth: f.gyroless.bandwidth_rad_s, max_gap: f.gyroless.max_gap_s },
+            filtered_pd: FilteredPdConfig {
+                filter_time_constant: f.filtered_pd.filter_time_constant_s,
+                integrator_zero: f.filtered_pd.integrator_zero_rad_s,
+            },
+            pwm: match f.thrusters.as_ref().map(|t| t.pwm.law) {
+                Some(crate::scenario::edge_mission::PwmLaw::UnitImpulse) => PwmLaw::UnitImpulse,
+                _ => PwmLaw::MomentumMatched,
+            },
         },
     };
     if config.unloading.is_some() && (config.wheels.is_none() || config.max_dipole.is_none()) {
@@ -394,6 +409,28 @@ pub fn build(config: FswConfig, s: &ScenarioFile) -> Result<Fsw, Failure> {
     })
 }
 
+/// What the `thrusters` choice of the mode entry `r` lacks, with `n` thrusters fitted.
+fn thrusters_failure(problem: aocs_fsw::Problem, r: &edge_fsw::ModeRules, n: usize) -> String {
+    use edge_fsw::ThrusterModulation as M;
+    match (problem, r.thrusters) {
+        (aocs_fsw::Problem::Unsupported, _) => format!(
+            "a pwm or four_thruster mode needs thrusters: spacecraft.thrusters, [fsw.thrusters] and a three-axis \
+             mode whose torque they realise (actuation = \"thrusters\", or no wheels), not {}",
+            r.mode
+        ),
+        (aocs_fsw::Problem::TooMany, _) => {
+            "four_thruster flies the primary set alone: remove the redundant branch".to_owned()
+        }
+        (_, M::FourThruster) => format!(
+            "four_thruster needs exactly four spacecraft.thrusters whose torques positively span 3-space \
+             (Sidi §9.5), not {n}"
+        ),
+        _ => "pwpf and pwm need opposing thruster pairs (Sidi §9.2.2); a set of four without them flies \
+              thrusters = \"four_thruster\""
+            .to_owned(),
+    }
+}
+
 /// The first `[[fsw.modes]]` entry whose profile the spacecraft cannot fly, at the key
 /// concerned, saying what it needs.
 fn profile_failure(config: &FswConfig, s: &ScenarioFile) -> Option<Failure> {
@@ -417,6 +454,9 @@ fn profile_failure(config: &FswConfig, s: &ScenarioFile) -> Option<Failure> {
                 path.key("actuation"),
                 format!("needs the actuators it names on the spacecraft and a three-axis mode, not {}", r.mode),
             ),
+            "profile.thrusters" => {
+                (path.key("thrusters"), thrusters_failure(e.problem, r, s.spacecraft.thrusters.len()))
+            }
             other => (path.key("law"), format!("is rejected by the flight software: {other} {}", e.problem.describe())),
         })
     })

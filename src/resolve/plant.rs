@@ -309,6 +309,7 @@ fn environment(s: &ScenarioFile) -> aocs_plant::plant::EnvironmentConfig {
         },
         solar_pressure: !surfaces.is_empty(),
         surfaces,
+        constant_torque: v3(sc.disturbance_torque_nm),
         ..aocs_plant::plant::EnvironmentConfig::default()
     }
 }

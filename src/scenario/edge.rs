@@ -182,6 +182,11 @@ pub struct Spacecraft {
     #[serde(default)]
     #[schemars(extend("x-unit" = "m"))]
     pub srp_cp_offset_m: [f64; 3],
+    /// A constant disturbance torque fixed in the body, body axes (the `D` of the Sidi
+    /// §9.4 examples) [N·m].
+    #[serde(default)]
+    #[schemars(extend("x-unit" = "N·m"))]
+    pub disturbance_torque_nm: [f64; 3],
     /// Residual magnetic dipole, body axes [A·m²].
     #[serde(default)]
     #[schemars(extend("x-unit" = "A·m²"))]

@@ -41,6 +41,9 @@ pub struct Fsw {
     /// The rate estimator of modes flying the `gyroless` source.
     #[serde(default)]
     pub gyroless: Gyroless,
+    /// The network of modes flying the `filtered_pd` law.
+    #[serde(default)]
+    pub filtered_pd: FilteredPd,
     /// Wheel management (3 or more `spacecraft.wheels`).
     #[serde(default)]
     pub wheels: Wheels,
@@ -84,6 +87,7 @@ impl Default for Fsw {
             slew: Slew::default(),
             pid: Pid::default(),
             gyroless: Gyroless::default(),
+            filtered_pd: FilteredPd::default(),
             wheels: Wheels::default(),
             unloading: None,
             thrusters: None,
@@ -326,6 +330,9 @@ pub struct ModeRules {
     /// Actuators of a three-axis mode's torque.
     #[serde(default)]
     pub actuation: Actuation,
+    /// Modulation of a three-axis mode's torque on the thrusters.
+    #[serde(default)]
+    pub thrusters: ThrusterModulation,
 }
 
 /// An attitude law.
@@ -345,6 +352,9 @@ pub enum Law {
     Pid,
     /// Per-axis quasi-time-optimal law (§7.6; `[fsw.slew]` margin and delay).
     TimeOptimal,
+    /// The PD and noise-filter network of the PWM loop on the attitude error alone
+    /// (Eq. 9.4.5, `[fsw.filtered_pd]`, with the integrator of Example 9.4.1).
+    FilteredPd,
 }
 
 /// An Euler rotation sequence, axes in the order applied (1 = X, 2 = Y, 3 = Z).
@@ -395,6 +405,38 @@ pub enum Actuation {
     /// The thrusters through `[fsw.thrusters]`' modulator (Sidi §9.3).
     Thrusters,
 }
+
+/// How the thrusters realise a three-axis torque.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ThrusterModulation {
+    /// `[fsw.thrusters.pwpf]` per axis when given (Sidi §9.3.2), else on-times straight
+    /// from the torque, then the paired-set selection (§9.2.2).
+    #[default]
+    Pwpf,
+    /// One pulse per axis and sample (Sidi §9.4, `[fsw.thrusters.pwm]`), then the
+    /// paired-set selection.
+    Pwm,
+    /// The selection by region of exactly four thrusters (Sidi §9.5), their torques
+    /// from `spacecraft.thrusters`.
+    FourThruster,
+}
+
+/// `[fsw.filtered_pd]`: the network of the `filtered_pd` law, `(K + K_d s)/(1 + τ s)`
+/// by Tustin (Sidi Eq. 9.4.5) with `K`, `K_d` from `[fsw.pointing]`, times the optional
+/// integrator `1 + ω_z/s` (exact Tustin, zero at ω_z).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct FilteredPd {
+    /// Noise-filter time constant τ \[s\].
+    #[schemars(extend("x-unit" = "s"), transform = ge(0.0))]
+    pub filter_time_constant_s: f64,
+    /// Integrator zero ω_z, well below the crossover (absent: no integrator) [rad/s].
+    #[schemars(extend("x-unit" = "rad/s"), transform = gt(0.0))]
+    pub integrator_zero_rad_s: Option<f64>,
+}
+
+defaults!(FilteredPd { filter_time_constant_s: 0.3, integrator_zero_rad_s: None });
 
 /// `[fsw.pid]`: the integral action of the `pid` law.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]

@@ -27,6 +27,31 @@ pub struct Thrusters {
     /// straight from the torque command, Sidi §9.2.2).
     #[serde(default)]
     pub pwpf: Option<Pwpf>,
+    /// Pulse-width modulator of the modes flying `thrusters = "pwm"` (Sidi §9.4).
+    #[serde(default)]
+    pub pwm: Pwm,
+}
+
+/// `[fsw.thrusters.pwm]`: one pulse per body axis and sample at the torque level `F Δ`
+/// of one thruster about the axis; the minimum pulse is the thrusters' minimum on-time.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct Pwm {
+    /// Pulse-width law.
+    pub law: PwmLaw,
+}
+
+/// A pulse-width law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PwmLaw {
+    /// `tp = T_sam tor/(F Δ)`: the momentum of a zero-order hold, steady-state error
+    /// `D/K` (Eq. 9.4.6, the book's recommendation).
+    #[default]
+    MomentumMatched,
+    /// `tp = tor/(F Δ)`, the command read as an impulse over 1 s: steady-state error
+    /// `D T_sam/K` (Eq. 9.4.4).
+    UnitImpulse,
 }
 
 /// `[fsw.thrusters.pwpf]`: pulse-width pulse-frequency modulator of each body axis

@@ -79,7 +79,7 @@
 /**
  * `sizeof(aocs_fsw_config)` on every target (only fixed-width integers and `double`).
  */
-#define AOCS_SIZEOF_FSW_CONFIG 9784
+#define AOCS_SIZEOF_FSW_CONFIG 9808
 
 /**
  * `sizeof(aocs_sensor_frame)`.
@@ -231,6 +231,11 @@ typedef uint8_t aocs_attitude_source;
 typedef uint8_t aocs_actuation;
 
 /**
+ * How the thrusters realise a three-axis torque (`aocs_mode_profile.thrusters`).
+ */
+typedef uint8_t aocs_thruster_modulation;
+
+/**
  * The methods one mode flies; all zero is the default profile.
  */
 typedef struct aocs_mode_profile {
@@ -251,6 +256,10 @@ typedef struct aocs_mode_profile {
    * `AOCS_ACTUATION_X`.
    */
   aocs_actuation actuation;
+  /**
+   * `AOCS_THRUSTERS_X`.
+   */
+  aocs_thruster_modulation thrusters;
 } aocs_mode_profile;
 
 /**
@@ -1232,6 +1241,11 @@ typedef struct aocs_fdir_config {
 } aocs_fdir_config;
 
 /**
+ * A pulse-width law (`aocs_profile_parameters.pwm_law`).
+ */
+typedef uint8_t aocs_pwm_law;
+
+/**
  * Parameters of the methods the profiles choose.
  */
 typedef struct aocs_profile_parameters {
@@ -1251,6 +1265,18 @@ typedef struct aocs_profile_parameters {
    * Longest star-tracker gap before that filter restarts [s].
    */
   aocs_real rate_filter_max_gap;
+  /**
+   * Noise-filter time constant τ of `AOCS_LAW_FILTERED_PD` (Eq. 9.4.5) [s].
+   */
+  aocs_real filter_time_constant;
+  /**
+   * Integrator zero ω_z of `AOCS_LAW_FILTERED_PD` [rad/s]; 0 for no integrator.
+   */
+  aocs_real integrator_zero;
+  /**
+   * `AOCS_PWM_X`: the pulse-width law of `AOCS_THRUSTERS_PWM`.
+   */
+  aocs_pwm_law pwm_law;
 } aocs_profile_parameters;
 
 /**
@@ -2435,6 +2461,12 @@ typedef struct aocs_step_output {
 #define AOCS_LAW_TIME_OPTIMAL 5
 
 /**
+ * The PD and noise-filter network of the PWM loop (Eq. 9.4.5) with its optional
+ * integrator (`aocs_profile_parameters.filter_time_constant`, `integrator_zero`).
+ */
+#define AOCS_LAW_FILTERED_PD 6
+
+/**
  * The MEKF on the gyros and attitude sensors, the default.
  */
 #define AOCS_SOURCE_MEKF 0
@@ -2463,6 +2495,33 @@ typedef struct aocs_step_output {
  * The thrusters.
  */
 #define AOCS_ACTUATION_THRUSTERS 2
+
+/**
+ * The PWPF of `aocs_thrusters_config` when present (§9.3.2), else on-times straight
+ * from the torque, then the paired-set selection (§9.2.2); the default.
+ */
+#define AOCS_THRUSTERS_PWPF 0
+
+/**
+ * One pulse per axis and sample (§9.4, `aocs_profile_parameters.pwm_law`), then the
+ * paired-set selection.
+ */
+#define AOCS_THRUSTERS_PWM 1
+
+/**
+ * The selection by region of exactly four thrusters (§9.5).
+ */
+#define AOCS_THRUSTERS_FOUR_THRUSTER 2
+
+/**
+ * `tp = T_sam tor/(F Δ)` (Eq. 9.4.6), the default.
+ */
+#define AOCS_PWM_MOMENTUM_MATCHED 0
+
+/**
+ * `tp = tor/(F Δ)` (Eq. 9.4.4).
+ */
+#define AOCS_PWM_UNIT_IMPULSE 1
 
 /**
  * Attitude error below `attitude` [rad] and rate below `rate` [rad/s].

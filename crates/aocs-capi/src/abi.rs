@@ -44,7 +44,7 @@ pub const AOCS_FSW_STORAGE_BYTES: usize = 32768;
 pub const AOCS_FSW_STORAGE_ALIGN: usize = 8;
 
 /// `sizeof(aocs_fsw_config)` on every target (only fixed-width integers and `double`).
-pub const AOCS_SIZEOF_FSW_CONFIG: usize = 9784;
+pub const AOCS_SIZEOF_FSW_CONFIG: usize = 9808;
 /// `sizeof(aocs_sensor_frame)`.
 pub const AOCS_SIZEOF_SENSOR_FRAME: usize = 400;
 /// `sizeof(aocs_telecommand)`.

@@ -446,7 +446,7 @@ impl TryFrom<&aocs_fsw_config> for FswConfig {
             momentum_wheel: flag(c.has_momentum_wheel).then(|| (&c.momentum_wheel).into()),
             spin: optional(c.has_spin, &c.spin, |s| s.try_into())?,
             fdir: fdir(&c.fdir),
-            profile_parameters: (&c.profile_parameters).into(),
+            profile_parameters: (&c.profile_parameters).try_into()?,
         })
     }
 }

@@ -16,7 +16,8 @@ use ::aocs_fsw::attitude::EulerSequence;
 use ::aocs_fsw::laws::LawChoice;
 use ::aocs_fsw::modes::fdir::MonitorConfig;
 use ::aocs_fsw::modes::{
-    Actuation, AttitudeSource, Fault, FaultFlags, Guard, ModeProfile, ModeRules, Sensor, Timeout, Transition,
+    Actuation, AttitudeSource, Fault, FaultFlags, Guard, ModeProfile, ModeRules, Sensor, ThrusterModulation, Timeout,
+    Transition,
 };
 use ::aocs_fsw::momentum::NullSpaceTarget;
 use ::aocs_fsw::slew::ThreeAxisTimeOptimalConfig;
@@ -100,12 +101,16 @@ fn variants() -> Vec<(&'static str, FswConfig)> {
             law: LawChoice::EulerAngle(EulerSequence::S312),
             source: AttitudeSource::Gyroless,
             actuation: Actuation::Thrusters,
+            thrusters: ThrusterModulation::Pwm,
         },
     };
     c.profile_parameters.integral.zero = 0.02;
     c.profile_parameters.integral.limit_fraction = 0.25;
     c.profile_parameters.rate_filter.bandwidth = 2.0;
     c.profile_parameters.rate_filter.max_gap = 0.5;
+    c.profile_parameters.filtered_pd.filter_time_constant = 0.7;
+    c.profile_parameters.filtered_pd.integrator_zero = Some(0.05);
+    c.profile_parameters.pwm = ::aocs_fsw::actuation::PwmLaw::UnitImpulse;
     c.sequence.rules[ModeId::Denutation.index()] =
         ModeRules { transitions: [t(guards[3]), t(guards[4]), t(guards[5]), t(guards[6])], ..ModeRules::default() };
     c.sequence.rules[ModeId::SpinDeltaV.index()] = ModeRules {

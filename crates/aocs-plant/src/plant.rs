@@ -129,6 +129,9 @@ pub struct EnvironmentConfig {
     pub atmosphere: Option<ExponentialAtmosphere>,
     /// Earth shadow for the sun sensors and solar pressure.
     pub shadow: ShadowModel,
+    /// A constant disturbance torque fixed in the body, body axes [N m] (the `D` of the
+    /// Sidi §9.4 examples; zero by default).
+    pub constant_torque: Vector3<f64>,
 }
 
 /// The apogee engine: geometry and misalignment ([`EngineConfig`]) and specific impulse.
@@ -273,6 +276,8 @@ pub struct TorqueBreakdown {
     pub solar_pressure: Vector3<f64>,
     /// Aerodynamic drag [N m].
     pub drag: Vector3<f64>,
+    /// The constant body-fixed disturbance [N m].
+    pub constant: Vector3<f64>,
     /// Thrusters and engine [N m].
     pub propulsion: Vector3<f64>,
 }
@@ -402,6 +407,7 @@ struct Environment {
     solar_pressure: bool,
     atmosphere: Option<ExponentialAtmosphere>,
     shadow: ShadowModel,
+    constant_torque: Vector3<f64>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -436,6 +442,7 @@ impl Environment {
             crate::error::finite("atmosphere.reference_altitude", a.reference_altitude)?;
             positive("atmosphere.scale_height", a.scale_height)?;
         }
+        crate::error::finite3("environment.constant_torque", &config.constant_torque)?;
         Ok(Self {
             gravity_gradient: config.gravity_gradient,
             field,
@@ -443,6 +450,7 @@ impl Environment {
             solar_pressure: config.solar_pressure,
             atmosphere: config.atmosphere,
             shadow: config.shadow,
+            constant_torque: config.constant_torque,
         })
     }
 
@@ -485,7 +493,7 @@ impl Environment {
         let about_com = |ft: crate::environment::ForceTorque| {
             if mass.centre == Vector3::zeros() { ft.torque } else { ft.torque - mass.centre.cross(&ft.force) }
         };
-        let mut t = TorqueBreakdown::default();
+        let mut t = TorqueBreakdown { constant: self.constant_torque, ..TorqueBreakdown::default() };
         if self.gravity_gradient {
             t.gravity_gradient = gravity_gradient_torque(mu, &(dcm * g.position), inertia);
         }
@@ -774,7 +782,7 @@ impl Plant {
                     time: t,
                 };
                 let tb = env.torques(&g, &dcm_body_from_inertial(q), &mass, &dipole, constants);
-                tb.gravity_gradient + tb.magnetic + tb.solar_pressure + tb.drag + propulsion
+                tb.gravity_gradient + tb.magnetic + tb.solar_pressure + tb.drag + tb.constant + propulsion
             },
             |speeds, torques| {
                 for ((u, wheel), speed) in torques.iter_mut().zip(wheels).zip(speeds) {

@@ -289,3 +289,22 @@ fn every_sensor_is_bit_reproducible_for_a_seed_and_differs_for_another() {
         }
     }
 }
+
+#[test]
+fn constant_disturbance_torque_accelerates_the_body() {
+    // Sidi §9.4's D = 1 N m about Y on an isotropic 500 kg m² body: no gyroscopic or
+    // gravity-gradient coupling, so ω_y = D t / J exactly.
+    let body = RigidBodyConfig { inertia: Matrix3::identity() * 500.0, ..Default::default() };
+    let mut config = PlantConfig::new(body, leo());
+    config.environment = EnvironmentConfig {
+        gravity_gradient: false,
+        constant_torque: Vector3::new(0.0, 1.0, 0.0),
+        ..Default::default()
+    };
+    let mut plant = Plant::try_new(config).unwrap();
+    for _ in 0..100 {
+        plant.step(0.1, &ActuatorInputs::default());
+    }
+    assert!((plant.body_rate() - Vector3::new(0.0, 10.0 / 500.0, 0.0)).amax() < 1e-12, "{}", plant.body_rate());
+    assert_eq!(plant.torques().constant, Vector3::new(0.0, 1.0, 0.0));
+}

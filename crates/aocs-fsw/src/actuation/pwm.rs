@@ -21,12 +21,14 @@ use crate::error::{ConfigError, Problem, non_negative, positive};
 /// How the pulse width is computed from the torque command.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[repr(u8)]
 pub enum PwmLaw {
     /// `tp = T_sam tor / (F Δ)` (Eq. 9.4.6).
     #[default]
-    MomentumMatched,
+    MomentumMatched = 0,
     /// `tp = tor / (F Δ)` with `tor` an impulse of weight `tor · 1 s` (Eq. 9.4.4).
-    UnitImpulse,
+    UnitImpulse = 1,
 }
 
 /// PWM configuration for one axis.

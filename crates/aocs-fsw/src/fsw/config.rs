@@ -4,16 +4,19 @@ use super::InputLimits;
 use super::executive::pointing_law;
 use super::mission_config::validate_mission;
 pub use super::mission_config::{EngineConfig, MomentumWheelConfig, PrecessionSetup, SpinConfig, ThrustersConfig};
+use super::thruster_chain::four_thruster_control;
 use crate::Vector3;
-use crate::actuation::{BdotConfig, WheelSaturation, WheelSetConfig};
+use crate::actuation::ThrusterSelection;
+use crate::actuation::{BdotConfig, PwmLaw, WheelSaturation, WheelSetConfig};
 use crate::attitude::Quaternion;
 use crate::capacity::MAX_WHEELS;
 use crate::error::{ConfigError, Problem, positive, positive3};
 use crate::estimation::{MekfConfig, RateEstimatorConfig};
-use crate::laws::IntegralConfig;
-use crate::laws::LawChoice;
+use crate::laws::{FilteredPdConfig, IntegralConfig, LawChoice};
 use crate::modes::fdir::FdirConfig;
-use crate::modes::{Actuation, AttitudeSource, Controller, ModeBehaviour, ModeId, SensorStatus, SequenceConfig};
+use crate::modes::{
+    Actuation, AttitudeSource, Controller, ModeBehaviour, ModeId, SensorStatus, SequenceConfig, ThrusterModulation,
+};
 use crate::momentum::{MagneticUnloadingConfig, NullSpaceConfig, NullSpaceTarget, UnloadTriggerConfig};
 use crate::slew::ThreeAxisTimeOptimalConfig;
 
@@ -171,13 +174,25 @@ pub struct ProfileParameters {
     pub integral: IntegralConfig,
     /// Rate filter of the `gyroless` source (Sidi §7.2.6).
     pub rate_filter: RateEstimatorConfig,
+    /// Noise filter and integrator of the `filtered_pd` law (Sidi Eq. 9.4.5).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub filtered_pd: FilteredPdConfig,
+    /// Pulse-width law of the `pwm` thruster modulation (Sidi Eq. 9.4.6 or 9.4.4).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub pwm: PwmLaw,
 }
 
 impl Default for ProfileParameters {
     /// [`IntegralConfig::default`]; a 1 rad/s rate filter (ten times the default
-    /// pointing bandwidth) restarting after a 1 s star-tracker gap.
+    /// pointing bandwidth) restarting after a 1 s star-tracker gap;
+    /// [`FilteredPdConfig::default`]; the momentum-matched PWM (Eq. 9.4.6).
     fn default() -> Self {
-        Self { integral: IntegralConfig::default(), rate_filter: RateEstimatorConfig { bandwidth: 1.0, max_gap: 1.0 } }
+        Self {
+            integral: IntegralConfig::default(),
+            rate_filter: RateEstimatorConfig { bandwidth: 1.0, max_gap: 1.0 },
+            filtered_pd: FilteredPdConfig::default(),
+            pwm: PwmLaw::default(),
+        }
     }
 }
 
@@ -333,12 +348,13 @@ impl FswConfig {
     /// What the profile of `mode` needs: a law other than the quaternion law, or a
     /// chosen actuation, only where a three-axis law flies; the time-optimal law its
     /// parameters (`slew.time_optimal`); a sensor-only source a star tracker (and the
-    /// `direct` source a gyro); the actuation its actuators. The law's own checks run
+    /// `direct` source a gyro); the actuation its actuators; the thruster modulation
+    /// the thrusters it needs (`check_thruster_modulation`). The law's own checks run
     /// here too.
     ///
     /// # Errors
     /// `profile.law`, `profile.source` or `profile.actuation` [`Problem::Unsupported`],
-    /// or the law's parameter.
+    /// `profile.thrusters`, or the law's parameter.
     pub fn check_profile(&self, mode: ModeId) -> Result<(), ConfigError> {
         let profile = self.sequence.rules(mode).profile;
         let three_axis = matches!(ModeBehaviour::of(mode).controller, Controller::ThreeAxis | Controller::WheelRunUp);
@@ -366,6 +382,44 @@ impl FswConfig {
             Actuation::Wheels => three_axis && self.wheels.is_some(),
             Actuation::Thrusters => three_axis && self.thrusters.is_some(),
         };
-        if actuation_ok { Ok(()) } else { Err(ConfigError::new("profile.actuation", Problem::Unsupported)) }
+        if !actuation_ok {
+            return Err(ConfigError::new("profile.actuation", Problem::Unsupported));
+        }
+        self.check_thruster_modulation(mode, three_axis)
+    }
+
+    /// Whether the torque of a three-axis mode with `actuation` goes to the thrusters.
+    fn flies_thrusters(&self, actuation: Actuation) -> bool {
+        match actuation {
+            Actuation::Thrusters => self.thrusters.is_some(),
+            Actuation::Auto => self.wheels.is_none() && self.thrusters.is_some(),
+            Actuation::Wheels => false,
+        }
+    }
+
+    /// What the profile's thruster modulation needs: `pwm` and `four_thruster` a
+    /// three-axis mode whose torque goes to the thrusters; `pwpf` and `pwm` a set that
+    /// pairs up (Sidi §9.2.2) when they fly; `four_thruster` a primary set of exactly
+    /// four whose torques positively span (§9.5) and no redundant branch.
+    ///
+    /// # Errors
+    /// `profile.thrusters` [`Problem::Unsupported`] (no thrusters flown),
+    /// [`Problem::Inconsistent`] (a set without pairs for `pwpf`/`pwm`, or one that is
+    /// not four spanning thrusters for `four_thruster`) or [`Problem::TooMany`] (a
+    /// redundant branch with `four_thruster`).
+    fn check_thruster_modulation(&self, mode: ModeId, three_axis: bool) -> Result<(), ConfigError> {
+        let profile = self.sequence.rules(mode).profile;
+        let flown = three_axis && self.flies_thrusters(profile.actuation);
+        let error = |p| Err(ConfigError::new("profile.thrusters", p));
+        let Some(t) = self.thrusters.as_ref().filter(|_| flown) else {
+            return if profile.thrusters == ThrusterModulation::Pwpf { Ok(()) } else { error(Problem::Unsupported) };
+        };
+        match profile.thrusters {
+            ThrusterModulation::FourThruster if t.redundant.is_some() => error(Problem::TooMany),
+            ThrusterModulation::FourThruster if four_thruster_control(&t.set).is_err() => error(Problem::Inconsistent),
+            ThrusterModulation::FourThruster => Ok(()),
+            _ if ThrusterSelection::try_new(t.set).is_err() => error(Problem::Inconsistent),
+            _ => Ok(()),
+        }
     }
 }

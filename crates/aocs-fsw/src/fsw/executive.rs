@@ -17,7 +17,7 @@ use crate::capacity::{MAX_THRUSTERS, MAX_WHEELS};
 use crate::error::{ConfigError, Problem, in_range, positive};
 use crate::events::{Event, EventKind, EventList, Rejection};
 use crate::guidance::{Guidance, GuidanceConfig, PointingTarget, Reference};
-use crate::laws::{AttitudeLaw, ErrorLawConfig, FeedForward, LawChoice, LawOutput, LoopShape, PdGains};
+use crate::laws::{AttitudeLaw, ErrorLawConfig, FeedForward, LawChoice, LawOutput, LawParameters, LoopShape, PdGains};
 use crate::modes::{
     AttitudeSource, Completion, Controller, Fault, FaultFlags, ModeBehaviour, ModeId, ModeManager, ModeProfile,
     SpinLaw, SubState, Target,
@@ -143,7 +143,11 @@ impl Fsw {
         let target = config.initial_target.try_normalize().unwrap_or(Quaternion::IDENTITY);
         let guidance = Guidance::try_new(GuidanceConfig { target: PointingTarget::Inertial { attitude: target } })?;
         let bias_modulator = config.momentum_wheel.as_ref().map(|w| &w.modulator);
-        let thrusters = config.thrusters.as_ref().map(|t| ThrusterChain::try_new(t, bias_modulator)).transpose()?;
+        let thrusters = config
+            .thrusters
+            .as_ref()
+            .map(|t| ThrusterChain::try_new(t, bias_modulator, config.profile_parameters.pwm))
+            .transpose()?;
         let bias = config.momentum_wheel.map(BiasLoops::try_new).transpose()?;
         let spin = config.spin.map(|s| SpinControl::try_new(s, config.inertia.z)).transpose()?;
         Ok(Self {
@@ -528,7 +532,9 @@ pub(super) fn pointing_law(
         feed_forward: FeedForward::RateAndAcceleration,
         torque_limit: Some(config.pointing.torque_limit),
     };
-    AttitudeLaw::try_new(choice, law, config.profile_parameters.integral)
+    let pp = &config.profile_parameters;
+    let parameters = LawParameters { integral: pp.integral, filtered_pd: pp.filtered_pd, sample_time: config.period };
+    AttitudeLaw::try_new(choice, law, &parameters)
 }
 
 /// The rate filter of the `gyroless` source, if an enabled mode flies it.

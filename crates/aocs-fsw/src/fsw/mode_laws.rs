@@ -50,13 +50,14 @@ impl Fsw {
     }
 
     /// The route of a three-axis torque by the profile: with [`Actuation::Auto`] the
-    /// reaction wheels if fitted, else the thrusters through their PWPF.
+    /// reaction wheels if fitted, else the thrusters through the profile's modulation.
     fn attitude_route(&self) -> Route {
+        let thrusters = Route::Thrusters(Modulation::Attitude(self.profile.thrusters));
         match self.profile.actuation {
             Actuation::Wheels => Route::Wheels,
-            Actuation::Thrusters => Route::Thrusters(Modulation::Attitude),
+            Actuation::Thrusters => thrusters,
             Actuation::Auto if self.actuators.has_wheels() || self.thrusters.is_none() => Route::Wheels,
-            Actuation::Auto => Route::Thrusters(Modulation::Attitude),
+            Actuation::Auto => thrusters,
         }
     }
 

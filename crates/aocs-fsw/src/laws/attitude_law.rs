@@ -3,7 +3,7 @@
 
 use super::error_law::{ErrorGeometry, ErrorLaw};
 use super::{DcmLaw, ErrorLawConfig, EulerAngleLaw, EulerAngleLawConfig, EulerAxisLaw, LawOutput, PdGains};
-use super::{Pid, PidConfig, QuaternionLaw, RateInput};
+use super::{FilteredPdConfig, FilteredPdLaw, Pid, PidConfig, QuaternionLaw, RateInput};
 use crate::Vector3;
 use crate::attitude::{EulerAngles, EulerSequence, Quaternion};
 use crate::error::{ConfigError, positive};
@@ -29,6 +29,9 @@ pub enum LawChoice {
     Pid,
     /// The per-axis quasi-time-optimal law of §7.6 (Eqs. 7.6.21-7.6.23).
     TimeOptimal,
+    /// The sampled PD and noise-filter network of the PWM loop, Eq. 9.4.5, with the
+    /// optional integrator of Example 9.4.1, on the attitude error alone.
+    FilteredPd,
 }
 
 impl LawChoice {
@@ -41,6 +44,7 @@ impl LawChoice {
             Self::EulerAxis => 3,
             Self::Pid => 4,
             Self::TimeOptimal => 5,
+            Self::FilteredPd => 6,
         }
     }
 
@@ -53,6 +57,7 @@ impl LawChoice {
             Self::EulerAxis => "euler_axis",
             Self::Pid => "pid",
             Self::TimeOptimal => "time_optimal",
+            Self::FilteredPd => "filtered_pd",
         }
     }
 }
@@ -115,6 +120,18 @@ impl PidLaw {
     }
 }
 
+/// What the laws need beyond the PD gains: the integral of [`LawChoice::Pid`], the
+/// network of [`LawChoice::FilteredPd`] and its sample time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LawParameters {
+    /// Integral action of the PID.
+    pub integral: IntegralConfig,
+    /// Filter and integrator of the sampled network.
+    pub filtered_pd: FilteredPdConfig,
+    /// Sample time of the network (the FSW period) \[s\].
+    pub sample_time: f64,
+}
+
 /// The law a mode flies (held by value: the flight crate does not allocate, so the
 /// PID's integrators make the enum as large as its largest variant).
 #[allow(clippy::large_enum_variant)]
@@ -130,6 +147,8 @@ pub enum AttitudeLaw {
     EulerAxis(EulerAxisLaw),
     /// Eq. 7.2.15 with integral action.
     Pid(PidLaw),
+    /// Eq. 9.4.5 (and the integrator of Example 9.4.1).
+    FilteredPd(FilteredPdLaw),
 }
 
 impl AttitudeLaw {
@@ -138,7 +157,7 @@ impl AttitudeLaw {
     ///
     /// # Errors
     /// The chosen law's own checks.
-    pub fn try_new(choice: LawChoice, law: ErrorLawConfig, integral: IntegralConfig) -> Result<Self, ConfigError> {
+    pub fn try_new(choice: LawChoice, law: ErrorLawConfig, parameters: &LawParameters) -> Result<Self, ConfigError> {
         Ok(match choice {
             LawChoice::Quaternion | LawChoice::TimeOptimal => Self::Quaternion(QuaternionLaw::try_new(law)?),
             LawChoice::EulerAngle(sequence) => {
@@ -146,7 +165,10 @@ impl AttitudeLaw {
             }
             LawChoice::Dcm => Self::Dcm(DcmLaw::try_new(law)?),
             LawChoice::EulerAxis => Self::EulerAxis(EulerAxisLaw::try_new(law)?),
-            LawChoice::Pid => Self::Pid(PidLaw::try_new(law, integral)?),
+            LawChoice::Pid => Self::Pid(PidLaw::try_new(law, parameters.integral)?),
+            LawChoice::FilteredPd => {
+                Self::FilteredPd(FilteredPdLaw::try_new(law, parameters.filtered_pd, parameters.sample_time)?)
+            }
         })
     }
 
@@ -158,6 +180,7 @@ impl AttitudeLaw {
             Self::Dcm(l) => &l.config().gains,
             Self::EulerAxis(l) => &l.config().gains,
             Self::Pid(l) => &l.core.config().gains,
+            Self::FilteredPd(l) => &l.config().gains,
         }
     }
 
@@ -174,6 +197,7 @@ impl AttitudeLaw {
             Self::Dcm(l) => l.step(&state.dcm(), &target.dcm(), rates),
             Self::EulerAxis(l) => l.step(&state.dcm(), &target.dcm(), rates),
             Self::Pid(l) => l.step(state, target, rates, dt),
+            Self::FilteredPd(l) => l.step(state, target, rates),
         }
     }
 }

@@ -1,4 +1,5 @@
-//! Attitude control laws of Sidi §7.2 and the PID controller.
+//! Attitude control laws of Sidi §7.2, the PID controller and the sampled network of
+//! the PWM loop (§9.4, Eq. 9.4.5).
 //!
 //! The four attitude error laws (Euler angle, direction-cosine error matrix, Euler axis,
 //! quaternion) share one structure, [`ErrorLawConfig`] and [`LawOutput`]:
@@ -38,16 +39,18 @@ mod dcm;
 mod error_law;
 mod euler_angle;
 mod euler_axis;
+mod filtered_pd;
 mod gains;
 mod pid;
 mod quaternion;
 mod saturation;
 
-pub use attitude_law::{AttitudeLaw, IntegralConfig, LawChoice, PidLaw};
+pub use attitude_law::{AttitudeLaw, IntegralConfig, LawChoice, LawParameters, PidLaw};
 pub use dcm::DcmLaw;
 pub use error_law::{ErrorLawConfig, FeedForward, LawOutput, LawStatus, RateInput};
 pub use euler_angle::{EulerAngleLaw, EulerAngleLawConfig};
 pub use euler_axis::{EulerAxisLaw, error_matrix, euler_axis_error};
+pub use filtered_pd::{FilteredPdConfig, FilteredPdLaw, NetworkCoefficients};
 pub use gains::{AxisGains, LoopShape, PdGains};
 pub use pid::{Pid, PidConfig, PidOutput, PidStatus};
 pub use quaternion::QuaternionLaw;

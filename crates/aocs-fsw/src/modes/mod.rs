@@ -18,7 +18,8 @@ pub use guard::{Guard, GuardInputs, Sensor, SensorStatus};
 pub use manager::ModeManager;
 pub use mode_id::ModeId;
 pub use profile::{
-    Actuation, AttitudeSource, Completion, Controller, LawChoice, ModeBehaviour, ModeProfile, SpinLaw, SubState, Target,
+    Actuation, AttitudeSource, Completion, Controller, LawChoice, ModeBehaviour, ModeProfile, SpinLaw, SubState,
+    Target, ThrusterModulation,
 };
 pub use sequence::{ModeRules, SequenceConfig, Timeout, Transition};
 

@@ -1,7 +1,7 @@
 //! What each mode does, in one table: the controller in charge, its guidance target and
 //! the way its transitions are judged ([`ModeBehaviour`], fixed per mode by
 //! [`ModeBehaviour::of`]), and the methods the mission chooses for it ([`ModeProfile`]:
-//! attitude law, attitude and rate source, actuation; carried by the mode's
+//! attitude law, attitude and rate source, actuation, thruster modulation; carried by the mode's
 //! [`super::ModeRules`]).
 
 use super::ModeId;
@@ -61,6 +61,36 @@ impl Actuation {
     }
 }
 
+/// How the thrusters realise a three-axis mode's torque.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[repr(u8)]
+pub enum ThrusterModulation {
+    /// The per-axis PWPF of the thruster configuration when configured (Sidi §9.3.2),
+    /// else on-times straight from the torque, then the paired-set selection (§9.2.2;
+    /// the default).
+    #[default]
+    Pwpf = 0,
+    /// One pulse per axis and sample from the pulse-width modulator (Sidi §9.4, Eq.
+    /// 9.4.6 or 9.4.4), then the paired-set selection.
+    Pwm = 1,
+    /// The four-thruster selection by region (Sidi §9.5, Eqs. 9.5.1-9.5.3) on a set of
+    /// exactly four thrusters.
+    FourThruster = 2,
+}
+
+impl ThrusterModulation {
+    /// The scenario name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Pwpf => "pwpf",
+            Self::Pwm => "pwm",
+            Self::FourThruster => "four_thruster",
+        }
+    }
+}
+
 /// The methods a mission chooses for one mode. The default reproduces the flight
 /// software's behaviour before profiles existed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -73,6 +103,8 @@ pub struct ModeProfile {
     pub source: AttitudeSource,
     /// Actuation of the three-axis torque.
     pub actuation: Actuation,
+    /// Modulation of that torque when the thrusters realise it.
+    pub thrusters: ThrusterModulation,
 }
 
 /// What a mode's controller is doing within the mode (telemetry; explicit
