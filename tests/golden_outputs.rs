@@ -111,6 +111,8 @@ golden! {
     bench_rw_feedback_ci: "bench_rw_feedback", true;
     flexible_panels_full: "flexible_panels", false;
     flexible_panels_ci: "flexible_panels", true;
+    four_thruster_hold_full: "four_thruster_hold", false;
+    four_thruster_hold_ci: "four_thruster_hold", true;
     geo_mission_full: "geo_mission", false;
     geo_mission_ci: "geo_mission", true;
     geo_normal_whecon_full: "geo_normal_whecon", false;
@@ -121,6 +123,8 @@ golden! {
     spin_precession_fame_ci: "spin_precession_fame", true;
     thruster_failure_full: "thruster_failure", false;
     thruster_failure_ci: "thruster_failure", true;
+    thruster_hold_pwm_full: "thruster_hold_pwm", false;
+    thruster_hold_pwm_ci: "thruster_hold_pwm", true;
     thruster_hold_pwpf_full: "thruster_hold_pwpf", false;
     thruster_hold_pwpf_ci: "thruster_hold_pwpf", true;
     time_optimal_slew_full: "time_optimal_slew", false;
