@@ -136,7 +136,7 @@ pub struct RunId<'a> {
 }
 
 /// The methods a mode flew: `law` (with `euler_sequence` for the Euler-angle law),
-/// `estimator` and `actuation`, by their scenario names.
+/// `estimator`, `actuation` and `thrusters`, by their scenario names.
 fn put_profile(m: &mut Map<String, Value>, prefix: &str, p: &ModeProfile) {
     m.insert(format!("{prefix}law"), json!(p.law.name()));
     if let LawChoice::EulerAngle(sequence) = p.law {
@@ -144,6 +144,7 @@ fn put_profile(m: &mut Map<String, Value>, prefix: &str, p: &ModeProfile) {
     }
     m.insert(format!("{prefix}estimator"), json!(p.source.name()));
     m.insert(format!("{prefix}actuation"), json!(p.actuation.name()));
+    m.insert(format!("{prefix}thrusters"), json!(p.thrusters.name()));
 }
 
 /// Builds the summary object.

@@ -120,6 +120,7 @@ fn profile(m: &mut Mode, p: &ModeProfile, sub_state: SubState) {
     set_text(&mut m.estimator, p.source.name());
     set_text(&mut m.actuation, p.actuation.name());
     set_text(&mut m.sub_state, sub_state.name());
+    set_text(&mut m.thrusters, p.thrusters.name());
 }
 
 const fn status_name(s: LawStatus) -> &'static str {

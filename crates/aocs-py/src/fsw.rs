@@ -40,7 +40,7 @@ pub struct StepOutput {
     #[pyo3(get)]
     commands: Py<PyDict>,
     /// Telemetry: ``time`` [s], ``mode`` (snake_case), ``time_in_mode`` [s], ``profile``
-    /// (the mode's ``law``, ``source``, ``actuation``), ``sub_state``, the estimate
+    /// (the mode's ``law``, ``source``, ``actuation``, ``thrusters``), ``sub_state``, the estimate
     /// (``attitude`` scalar-last inertial -> body, ``rate`` [rad/s], ``gyro_bias``
     /// [rad/s], ``attitude_sigma`` [rad], ``gyro_bias_sigma`` [rad/s]), ``target``,
     /// ``error_quaternion``, ``attitude_error`` [rad], ``error_angle`` [rad], ``law`` (the

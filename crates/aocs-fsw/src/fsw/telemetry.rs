@@ -17,7 +17,7 @@ pub struct Telemetry {
     pub mode: ModeId,
     /// Time in that mode \[s\].
     pub time_in_mode: f64,
-    /// The methods the mode in charge this cycle flew (law, source, actuation).
+    /// The methods the mode in charge this cycle flew (law, source, actuation, thrusters).
     pub profile: ModeProfile,
     /// What its controller was doing within the mode.
     pub sub_state: SubState,

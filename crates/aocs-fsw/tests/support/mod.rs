@@ -8,7 +8,7 @@ use aocs_fsw::attitude::EulerSequence;
 use aocs_fsw::fsw::{Fsw, FswConfig};
 use aocs_fsw::laws::LawChoice;
 use aocs_fsw::modes::fdir::MonitorConfig;
-use aocs_fsw::modes::{Actuation, AttitudeSource, ModeId, ModeProfile, ModeRules};
+use aocs_fsw::modes::{Actuation, AttitudeSource, ModeId, ModeProfile, ModeRules, ThrusterModulation};
 use aocs_fsw::slew::ThreeAxisTimeOptimalConfig;
 
 /// `c` with every mode it can fly enabled: the extra ones terminal, falling back to
@@ -56,17 +56,21 @@ pub fn with_profile(mut c: FswConfig, profile: ModeProfile) -> FswConfig {
     c
 }
 
-/// A profile for each law, source and actuation choice, paired so that every choice
-/// flies: Euler-angle law on the gyroless source, DCM on the direct source, Euler axis
-/// on wheels, PID on thrusters, time-optimal on the MEKF.
-pub fn profiles() -> [ModeProfile; 5] {
-    let p = |law, source, actuation| ModeProfile { law, source, actuation };
+/// A profile for each law, source, actuation and thruster modulation choice, paired so
+/// that every choice flies: Euler-angle law on the gyroless source, DCM on the direct
+/// source, Euler axis on wheels, PID on PWPF thrusters, the filtered PD on PWM
+/// thrusters, time-optimal on the MEKF. (The four-thruster selection needs a set of
+/// four: `configs/four_thruster_hold.toml` flies it.)
+pub fn profiles() -> [ModeProfile; 6] {
+    let p = |law, source, actuation, thrusters| ModeProfile { law, source, actuation, thrusters };
+    let (pwpf, pwm) = (ThrusterModulation::Pwpf, ThrusterModulation::Pwm);
     [
-        p(LawChoice::EulerAngle(EulerSequence::S321), AttitudeSource::Gyroless, Actuation::Auto),
-        p(LawChoice::Dcm, AttitudeSource::Direct, Actuation::Auto),
-        p(LawChoice::EulerAxis, AttitudeSource::Mekf, Actuation::Wheels),
-        p(LawChoice::Pid, AttitudeSource::Mekf, Actuation::Thrusters),
-        p(LawChoice::TimeOptimal, AttitudeSource::Mekf, Actuation::Auto),
+        p(LawChoice::EulerAngle(EulerSequence::S321), AttitudeSource::Gyroless, Actuation::Auto, pwpf),
+        p(LawChoice::Dcm, AttitudeSource::Direct, Actuation::Auto, pwpf),
+        p(LawChoice::EulerAxis, AttitudeSource::Mekf, Actuation::Wheels, pwpf),
+        p(LawChoice::Pid, AttitudeSource::Mekf, Actuation::Thrusters, pwpf),
+        p(LawChoice::FilteredPd, AttitudeSource::Mekf, Actuation::Thrusters, pwm),
+        p(LawChoice::TimeOptimal, AttitudeSource::Mekf, Actuation::Auto, pwpf),
     ]
 }
 
