@@ -10,9 +10,7 @@ use aocs_fsw::bias::analysis::{BiasVehicle, BiasVehicleConfig};
 use aocs_fsw::bias::pitch::PitchConfig;
 use aocs_fsw::bias::whecon::{WheconConfig, WheconSpec, design_whecon};
 use aocs_fsw::capacity::MAX_THRUSTERS;
-use aocs_fsw::fsw::{
-    EngineConfig, MomentumWheelConfig, PrecessionSetup, SpinConfig, ThrustersConfig, impulse_bit_modulator,
-};
+use aocs_fsw::fsw::{EngineConfig, MomentumWheelConfig, PrecessionSetup, SpinConfig, ThrustersConfig};
 use aocs_fsw::laws::AxisGains;
 use aocs_fsw::momentum::{ThrusterDumpingConfig, UnloadTriggerConfig};
 use aocs_fsw::spin::anc::{AncAxes, AncConfig};
@@ -218,7 +216,7 @@ pub fn momentum_wheel(s: &ScenarioFile, period: f64) -> Result<Option<MomentumWh
             pulse_interval: d.pulse_interval_s,
             sample_time: period,
         },
-        modulator: u_max.map(|u| impulse_bit_modulator(m.modulator_bit_nms, u)),
+        modulator: u_max.map(|u| PwpfConfig::impulse_bit(m.modulator_bit_nms, u)),
     }))
 }
 

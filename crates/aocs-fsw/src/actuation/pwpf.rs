@@ -30,6 +30,16 @@ pub struct PwpfConfig {
     pub u_max: f64,
 }
 
+impl PwpfConfig {
+    /// The integrating modulator of the momentum-bias loops: `K/τ = 1 /s` with
+    /// τ = 10⁶ s makes the filter the integral of the impulse error; it fires one `bit`
+    /// [N·m·s] of a `torque` [N·m] thruster at a time (the modulators of
+    /// `fsw::MomentumWheelConfig::modulator`).
+    pub const fn impulse_bit(bit: f64, torque: f64) -> Self {
+        Self { gain: 1.0e6, time_constant: 1.0e6, u_on: bit, u_off: 0.0, u_max: torque }
+    }
+}
+
 /// Output of one modulator step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[must_use]

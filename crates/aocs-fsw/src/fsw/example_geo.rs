@@ -67,13 +67,6 @@ fn geo_whecon() -> WheconGains {
     })
 }
 
-/// Integrating modulator: `K/τ = 1 /s` with τ = 10⁶ s makes the filter the integral of
-/// the impulse error; it fires one `bit` [N·m·s] of a `torque` [N·m] thruster at a time
-/// (the modulators of [`MomentumWheelConfig::modulator`]).
-pub fn impulse_bit_modulator(bit: f64, torque: f64) -> PwpfConfig {
-    PwpfConfig { gain: 1.0e6, time_constant: 1.0e6, u_on: bit, u_off: 0.0, u_max: torque }
-}
-
 impl FswConfig {
     /// The geostationary communications satellite of Sidi §1.2: principal inertia
     /// (1800, 1000, 2000) kg·m², a 420 N apogee engine (I_sp 320 s, 2500 kg at
@@ -227,7 +220,7 @@ fn geo_momentum_wheel(inertia: Vector3, period: f64) -> MomentumWheelConfig {
             pulse_interval: 60.0,
             sample_time: period,
         },
-        modulator: [impulse_bit_modulator(0.02, 10.0); 3],
+        modulator: [PwpfConfig::impulse_bit(0.02, 10.0); 3],
     }
 }
 

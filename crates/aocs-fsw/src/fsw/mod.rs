@@ -6,7 +6,9 @@ mod bias_modes;
 mod burn;
 mod commands;
 mod config;
+#[cfg(any(test, feature = "examples"))]
 mod example_config;
+#[cfg(any(test, feature = "examples"))]
 mod example_geo;
 mod executive;
 mod fault_response;
@@ -26,7 +28,8 @@ pub use config::{
     EngineConfig, EstimatorConfig, FswConfig, MomentumWheelConfig, PointingConfig, PrecessionSetup, ProfileParameters,
     RateDampingConfig, SlewLimits, SpinConfig, SunPointingConfig, ThrustersConfig, UnloadingConfig, WheelsConfig,
 };
-pub use example_geo::{impulse_bit_modulator, six_thruster_set};
+#[cfg(any(test, feature = "examples"))]
+pub use example_geo::six_thruster_set;
 pub use executive::{ActiveParameters, Fsw, MAX_TELECOMMANDS_PER_STEP};
 pub use input_check::InputLimits;
 pub use sensor_frame::{EarthAngles, Navigation, Reading, SensorFrame};
