@@ -8,7 +8,7 @@ use super::{CheckedFrame, Fsw};
 use crate::Vector3;
 use crate::capacity::MAX_WHEELS;
 use crate::guidance::{GuidanceInput, PointingTarget, Reference, SlewProfile, SlewProfileConfig, orbit_frame};
-use crate::laws::{LawOutput, LawStatus};
+use crate::laws::{LawOutput, LawStatus, gyroscopic_torque, sun_error, sun_vector_law};
 use crate::modes::{
     Actuation, Completion, Controller, FaultFlags, GuardInputs, LawChoice, ModeBehaviour, ModeId, SpinLaw, SubState,
     Target,
@@ -105,15 +105,9 @@ impl Fsw {
         })
     }
 
-    /// Gyroscopic decoupling `ω × (I ω + h_w)` [N·m]: the coupling terms of Euler's
-    /// equation with wheels (Sidi §4.8, Eq. 4.8.14), cancelled so that each axis of the
-    /// law sees the double integrator it was designed for (large rates in slews, and
-    /// the wheels' stored momentum).
+    /// Gyroscopic decoupling on the estimated rate (Eq. 4.8.14, [`gyroscopic_torque`]).
     fn gyroscopic_torque(&self, h_wheels: &Vector3) -> Vector3 {
-        let w = self.estimator.rate();
-        let h = self.config.inertia.component_mul(&w) + h_wheels;
-        let t = w.cross(&h);
-        if t.iter().all(|x| x.is_finite()) { t } else { Vector3::zeros() }
+        gyroscopic_torque(&self.config.inertia, &self.estimator.rate(), h_wheels)
     }
 
     /// Guidance for `mode` and the quaternion law (Sidi Eq. 7.2.15) to its reference.
@@ -206,58 +200,30 @@ impl Fsw {
         self.guided_mode = Some(mode);
     }
 
-    /// Sun acquisition on the sun sensor alone, before any attitude fix (Sidi §1.2: the
-    /// −X_B axis to the sun after separation). With `b` the body axis and `s` the
-    /// measured sun direction, body axes, the error rotation `e` is about `b × s` by the
-    /// angle between them. The law is the PD of the pointing gains written as a rate
-    /// loop with the approach rate limited to the slew rate limit:
-    /// `T = K_d ∘ (sat(K/K_d ∘ e) + ω_ref − ω)`, with `ω_ref = roll_rate s` (the roll about
-    /// the sun line of `sun_pointing` and of the earth search of gyro calibration), or
-    /// the search rate while the sun is not seen (zero in a predicted eclipse).
+    /// Sun acquisition on the sun sensor alone, before any attitude fix ([`sun_vector_law`]
+    /// to the configured body axis, rate-limited at the slew rate limit): the reference
+    /// rate is the roll about the sun line of `sun_pointing` and of the earth search of
+    /// gyro calibration, or the search rate while the sun is not seen (zero in a
+    /// predicted eclipse).
     fn sun_vector(&mut self, target: Target, earth_search: bool, checked: &CheckedFrame) -> Control {
         let f = &checked.frame;
         let sp = self.config.sun_pointing;
-        let rate = self.estimator.rate();
         let sun = if f.sun.valid { Some(f.sun.value) } else { f.coarse_sun.valid.then_some(f.coarse_sun.value) };
         let b = sp.body_axis.try_normalize(0.0).unwrap_or(-Vector3::x());
         let (error, angle, reference_rate) = match sun {
             Some(s) => {
-                let angle = libm::acos(b.dot(&s).clamp(-1.0, 1.0));
-                let axis = b.cross(&s).try_normalize(1e-9).unwrap_or_else(|| perpendicular(&b));
+                let (error, angle) = sun_error(&b, &s);
                 let roll = if target == Target::SunAcquisition { 0.0 } else { sp.roll_rate };
-                (axis * angle, angle, s * roll)
+                (error, angle, s * roll)
             }
             // In a predicted eclipse there is nothing to find: hold the rate at zero.
             None if self.in_eclipse() => (Vector3::zeros(), core::f64::consts::PI, Vector3::zeros()),
             None => (Vector3::zeros(), core::f64::consts::PI, sp.search_rate),
         };
-        let gains = *self.law.gains();
-        let approach = gains.k.component_mul(&error).zip_map(&gains.kd, |ke, kd| if kd > 0.0 { ke / kd } else { 0.0 });
-        let max_rate = self.config.slew.max_rate;
-        let approach = if approach.norm() > max_rate { approach * (max_rate / approach.norm()) } else { approach };
-        let relative_rate = rate - reference_rate;
-        let proportional = gains.kd.component_mul(&approach);
-        let derivative = -gains.kd.component_mul(&relative_rate);
-        let unsaturated = proportional + derivative;
+        let relative_rate = self.estimator.rate() - reference_rate;
         let limit = self.config.pointing.torque_limit;
-        let scale = unsaturated
-            .iter()
-            .zip(limit.iter())
-            .fold(1.0_f64, |s, (t, l)| if libm::fabs(*t) > *l { s.min(*l / libm::fabs(*t)) } else { s });
-        let torque = unsaturated * scale;
-        let law = LawOutput {
-            error,
-            error_angle: angle,
-            relative_rate,
-            proportional,
-            derivative,
-            unsaturated,
-            scale,
-            torque,
-            status: if scale < 1.0 { LawStatus::Saturated } else { LawStatus::Nominal },
-            ..Default::default()
-        };
-        let mut c = Control::torque(torque, law, self.attitude_route());
+        let law = sun_vector_law(self.law.gains(), &error, angle, &relative_rate, self.config.slew.max_rate, &limit);
+        let mut c = Control::torque(law.torque, law, self.attitude_route());
         c.sub_state = match sun {
             _ if earth_search => SubState::EarthSearch,
             Some(_) => SubState::SunHold,
@@ -376,10 +342,4 @@ impl Fsw {
             faults,
         }
     }
-}
-
-/// A unit vector perpendicular to the unit vector `v`.
-fn perpendicular(v: &Vector3) -> Vector3 {
-    let trial = if libm::fabs(v.x) < 0.9 { Vector3::x() } else { Vector3::y() };
-    v.cross(&trial).try_normalize(0.0).unwrap_or(Vector3::z())
 }
