@@ -112,9 +112,9 @@
 #define AOCS_SIZEOF_ERROR 72
 
 /**
- * Number of faults (bits 0 ..= 21 of a `faults` word).
+ * Number of faults (bits 0 ..= 22 of a `faults` word).
  */
-#define AOCS_FAULT_COUNT 22
+#define AOCS_FAULT_COUNT 23
 
 /**
  * The flight software in caller-owned storage; opaque to C (its size and alignment are
@@ -2253,6 +2253,12 @@ typedef struct aocs_step_output {
  * was isolated and the redundant one selected (Sidi §1.2.1).
  */
 #define AOCS_FAULT_THRUSTER_FAILURE 21
+
+/**
+ * The failed wheel is locked (its speed read zero when found), where a wheel whose
+ * drive failed coasts on.
+ */
+#define AOCS_FAULT_WHEEL_STUCK 22
 
 /**
  * Rate gyro.

@@ -98,8 +98,11 @@ pub const AOCS_FAULT_STAR_TRACKER_REJECTED: aocs_fault = 20;
 /// The thrusters' torque disagreed with the measured body acceleration: the branch
 /// was isolated and the redundant one selected (Sidi §1.2.1).
 pub const AOCS_FAULT_THRUSTER_FAILURE: aocs_fault = 21;
-/// Number of faults (bits 0 ..= 21 of a `faults` word).
-pub const AOCS_FAULT_COUNT: usize = 22;
+/// The failed wheel is locked (its speed read zero when found), where a wheel whose
+/// drive failed coasts on.
+pub const AOCS_FAULT_WHEEL_STUCK: aocs_fault = 22;
+/// Number of faults (bits 0 ..= 22 of a `faults` word).
+pub const AOCS_FAULT_COUNT: usize = 23;
 
 /// A sensor a transition guard can test (`AOCS_GUARD_SENSOR_VALID`).
 pub type aocs_sensor = u8;
@@ -218,6 +221,7 @@ const _: () = {
     assert!(AOCS_FAULT_WHEEL_FAILURE == Fault::WheelFailure as u8);
     assert!(AOCS_FAULT_STAR_TRACKER_REJECTED == Fault::StarTrackerRejected as u8);
     assert!(AOCS_FAULT_THRUSTER_FAILURE == Fault::ThrusterFailure as u8);
+    assert!(AOCS_FAULT_WHEEL_STUCK == Fault::WheelStuck as u8);
     assert!(AOCS_BRANCH_PRIMARY == aocs_fsw::ThrusterBranch::Primary.index());
     assert!(AOCS_BRANCH_REDUNDANT == aocs_fsw::ThrusterBranch::Redundant.index());
 };
@@ -313,6 +317,7 @@ const FAULT_NAMES: [&CStr; crate::ids::AOCS_FAULT_COUNT] = [
     c"wheel_failure",
     c"star_tracker_rejected",
     c"thruster_failure",
+    c"wheel_stuck",
 ];
 
 const EVENT_NAMES: [&CStr; 9] = [

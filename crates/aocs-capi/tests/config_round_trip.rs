@@ -194,7 +194,7 @@ fn unknown_codes_are_rejected_with_their_parameter() {
         ("transition.to", Box::new(|c| c.sequence.rules[0].transitions[0].to = 200)),
         ("guard.kind", Box::new(|c| c.sequence.rules[0].transitions[0].guard.kind = 7)),
         ("timeout.fallback", Box::new(|c| c.sequence.rules[1].timeout.fallback = 255)),
-        ("safe_on", Box::new(|c| c.sequence.rules[3].safe_on = 1 << 22)),
+        ("safe_on", Box::new(|c| c.sequence.rules[3].safe_on = 1 << 23)),
         ("spin.anc.axes", Box::new(|c| c.spin.anc.axes = 0)),
     ];
     for (parameter, mutate) in cases {

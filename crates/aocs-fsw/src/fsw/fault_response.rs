@@ -22,6 +22,8 @@ pub struct FaultResponse {
     wheels: WheelCheck,
     reacquisition: Reacquisition,
     isolated: [bool; MAX_WHEELS],
+    /// Which isolated wheels were found locked (not coasting).
+    stuck: [bool; MAX_WHEELS],
     last_wheel_torque: [f64; MAX_WHEELS],
     thrusters: ThrusterCheck,
     /// Mean thruster torque of the last cycle [N·m], when it was flown on thrusters alone.
@@ -99,14 +101,19 @@ impl FaultResponse {
                 if let Some(slot) = self.isolated.get_mut(fail.wheel) {
                     *slot = true;
                 }
+                if let Some(slot) = self.stuck.get_mut(fail.wheel) {
+                    *slot = fail.stuck;
+                }
                 let unit = u8::try_from(fail.wheel).unwrap_or(u8::MAX);
+                let fault = if fail.stuck { Fault::WheelStuck } else { Fault::WheelFailure };
                 events.push(Event {
                     time: now,
-                    kind: EventKind::FaultDetected(detection(Fault::WheelFailure, unit, fail.residual, cfg.threshold)),
+                    kind: EventKind::FaultDetected(detection(fault, unit, fail.residual, cfg.threshold)),
                 });
             }
         }
         faults.set(Fault::WheelFailure, self.isolated.iter().any(|&x| x));
+        faults.set(Fault::WheelStuck, self.isolated.iter().zip(self.stuck.iter()).any(|(&i, &s)| i && s));
         if let (Some(cfg), Some(chain)) = (config.fdir.thruster_check, recovery.thrusters) {
             let sample = ThrusterSample {
                 rate: f.gyro.valid.then_some(f.gyro.value),
@@ -164,7 +171,7 @@ impl FaultResponse {
 
     /// The ground declared wheel `index` healthy (or failed): it is no longer isolated.
     pub fn wheel_declared(&mut self, index: usize) {
-        if let Some(slot) = self.isolated.get_mut(index) {
+        for slot in [self.isolated.get_mut(index), self.stuck.get_mut(index)].into_iter().flatten() {
             *slot = false;
         }
     }

@@ -44,18 +44,22 @@ pub enum Fault {
     EarthDropout = 17,
     /// No valid magnetometer reading for longer than allowed.
     MagnetometerDropout = 18,
-    /// A wheel was found failed and isolated (until the ground declares it healthy).
+    /// A wheel was found failed and isolated (until the ground declares it healthy);
+    /// with [`Fault::WheelStuck`] when it was found locked rather than coasting.
     WheelFailure = 19,
     /// The estimator rejected a valid star tracker for too long and was re-initialised.
     StarTrackerRejected = 20,
     /// The thrusters' torque disagreed with the measured body acceleration (a thruster
     /// stuck on or off): the branch was isolated and the redundant one selected.
     ThrusterFailure = 21,
+    /// The failed wheel is locked: its speed read zero when found (its momentum went to
+    /// the body), where a wheel whose drive failed coasts on.
+    WheelStuck = 22,
 }
 
 impl Fault {
     /// All faults in bit order.
-    pub const ALL: [Fault; 22] = [
+    pub const ALL: [Fault; 23] = [
         Self::NonFiniteInput,
         Self::TimeNotAdvancing,
         Self::GyroInvalid,
@@ -78,6 +82,7 @@ impl Fault {
         Self::WheelFailure,
         Self::StarTrackerRejected,
         Self::ThrusterFailure,
+        Self::WheelStuck,
     ];
 
     /// The snake_case identifier used in events and summaries.
@@ -105,6 +110,7 @@ impl Fault {
             Self::WheelFailure => "wheel_failure",
             Self::StarTrackerRejected => "star_tracker_rejected",
             Self::ThrusterFailure => "thruster_failure",
+            Self::WheelStuck => "wheel_stuck",
         }
     }
 

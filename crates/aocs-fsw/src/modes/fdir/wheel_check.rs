@@ -8,6 +8,12 @@
 //! (a stuck or seized wheel gives a residual of the same size or larger). Recovery:
 //! the wheel is marked failed and the torque re-distributed over the remaining wheels
 //! (Sidi §7.3.4).
+//!
+//! Which failure: a wheel whose drive failed coasts on at its speed (friction alone
+//! slows it), a locked one reads zero speed, its momentum having gone to the body (the
+//! residual's jump `−J Ω/Δt` opposes the momentum it had). The check calls a wheel
+//! stuck when, found failed, its momentum `J |Ω|` is below what the threshold torque
+//! changes in one cycle, `T_th Δt`: the resolution of the check itself.
 
 use super::{Monitor, MonitorConfig};
 use crate::capacity::MAX_WHEELS;
@@ -37,6 +43,8 @@ pub struct WheelFailure {
     pub wheel: usize,
     /// Filtered torque residual [N·m].
     pub residual: f64,
+    /// Locked (zero speed), not coasting.
+    pub stuck: bool,
 }
 
 impl WheelCheck {
@@ -67,7 +75,8 @@ impl WheelCheck {
             *last = *w;
             match residual {
                 Some(r) if m.update(config, &[r], dt, now) => {
-                    failed = failed.or(Some(WheelFailure { wheel: i, residual: m.magnitude() }));
+                    let stuck = w.is_some_and(|w| j * libm::fabs(w) < config.threshold * dt);
+                    failed = failed.or(Some(WheelFailure { wheel: i, residual: m.magnitude(), stuck }));
                 }
                 Some(_) => {}
                 None => m.hold(),
@@ -112,6 +121,30 @@ mod tests {
         let (at, f) = found.unwrap();
         let bound = cfg.time_constant * libm::log(0.1 / (0.1 - 0.02)) + cfg.persistence + dt;
         assert_eq!(f.wheel, 2);
+        assert!(!f.stuck, "a wheel coasting at {} rad/s is not stuck", speed[2]);
         assert!(at - 1.0 <= bound + 1e-9 && at - 1.0 >= cfg.persistence, "{at}");
+    }
+
+    /// Wheel 1 locks at 1 s spinning at 50 rad/s: its speed reads zero from then on,
+    /// and the check calls it stuck.
+    #[test]
+    fn a_locked_wheel_is_found_stuck() {
+        let cfg = MonitorConfig { threshold: 0.02, time_constant: 0.5, persistence: 1.0 };
+        let (dt, j) = (0.1, [0.05; MAX_WHEELS]);
+        let cmd = [0.0, 0.1, 0.0, 0.0, 0.0, 0.0];
+        let mut check = WheelCheck::default();
+        let mut found = None;
+        for k in 1..100 {
+            let now = f64::from(k) * dt;
+            let w1 = if now > 1.0 + 1e-9 { 0.0 } else { 50.0 + 2.0 * now };
+            let measured = [Some(0.0), Some(w1), Some(0.0), Some(0.0), None, None];
+            let sample = WheelSample { speed: &measured, commanded: &cmd, inertia: &j };
+            if let Some(f) = check.step(&cfg, &sample, dt, now, |_| false) {
+                found.get_or_insert(f);
+            }
+        }
+        let f = found.unwrap();
+        assert_eq!(f.wheel, 1);
+        assert!(f.stuck);
     }
 }
