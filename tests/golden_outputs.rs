@@ -121,6 +121,8 @@ golden! {
     leo_rw_slew_ci: "leo_rw_slew", true;
     spin_precession_fame_full: "spin_precession_fame", false;
     spin_precession_fame_ci: "spin_precession_fame", true;
+    spin_transfer_full: "spin_transfer", false;
+    spin_transfer_ci: "spin_transfer", true;
     thruster_failure_full: "thruster_failure", false;
     thruster_failure_ci: "thruster_failure", true;
     thruster_hold_pwm_full: "thruster_hold_pwm", false;
