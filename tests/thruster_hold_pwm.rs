@@ -4,12 +4,12 @@
 //! and the pulse-width modulator (Eq. 9.4.6, or Eq. 9.4.4) to six 10 N thrusters at 1 m
 //! arms, against a constant D = 1 N·m about Y_B; J = 500 kg·m².
 //!
-//! Analytic values (exact, as the reference notes correct them): `K = ω_n² J`,
+//! Analytic values (exact, the book's slips corrected): `K = ω_n² J`,
 //! `K_d = 2ξω_n J`; the steady-state error `D/K` (Eq. 9.4.8: 1/45 rad = 1.273° for
-//! Example 9.4.2's ω_n = 0.3 rad/s, not the text's 1.21°, item A21; 1/125 rad = 0.458°
+//! Example 9.4.2's ω_n = 0.3 rad/s, not the text's 1.21°; 1/125 rad = 0.458°
 //! for Example 9.4.1's ω_n = 0.5 rad/s, whatever T_sam), `D T_sam/K` with the
 //! unit-impulse PWM (Eq. 9.4.2, 0.1146° at T_sam = 0.25 s), the exact-Tustin integrator
-//! `(40.25 z − 39.75)/(40 (z − 1))` (item A20, in the law's unit tests) and the
+//! `(40.25 z − 39.75)/(40 (z − 1))` (in the law's unit tests) and the
 //! noise-free fuel rate `D/(Δ g I_sp)`.
 //!
 //! Simulated values are compared with a single-axis model written here (the double

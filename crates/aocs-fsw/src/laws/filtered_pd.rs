@@ -10,7 +10,7 @@
 //! The integrator is the exact Tustin transform of `1 + ω_z/s`,
 //! `G₁(z) = [(2/ω_z + T) z − (2/ω_z − T)] / ((2/ω_z)(z − 1))`, with its zero at `ω_z`
 //! (the book's printed form with `1/ω_z`, `(20.25z − 19.75)/(20(z − 1))` for
-//! `ω_z = 0.05`, `T = 0.25`, puts the zero at `2ω_z`; notes item A20). Written as
+//! `ω_z = 0.05`, `T = 0.25`, puts the zero at `2ω_z`). Written as
 //! `G₁ G = G + (ω_z/s) G`, its state is the trapezoidal integral
 //! `I_k = I_{k−1} + (ω_z T/2)(u_k + u_{k−1})`, bounded by the torque limit (no
 //! wind-up while the thrusters saturate). The output `u_k + I_k` is scaled as a vector

@@ -1,5 +1,5 @@
 //! Example 9.4.1's network: the coefficients of Eq. 9.4.5 and of the exact-Tustin
-//! integrator (notes item A20), and the steady state of a sampled loop against a
+//! integrator (`2/ω_z`, where the book prints `1/ω_z`), and the steady state of a sampled loop against a
 //! constant disturbance (Eq. 9.4.8: `D/K`; zero with the integrator).
 
 use super::*;
