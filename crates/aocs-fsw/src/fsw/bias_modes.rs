@@ -4,6 +4,15 @@
 //! management by thruster pulses (§8.7.4); and the wheel run-up of `wheel_run_up`
 //! (Table 1.1 events 33-34).
 //!
+//! WHECON's earth-sensor filter starts at rest on its first sample (mode entry), which
+//! makes that one sample's noise `n₀` a step the filter must then unlearn: the rate path
+//! `k_xd s/(1 + s/ω_c)²` integrates it into a roll impulse `k_xd n₀` [N·m·s] (and
+//! `−a_ψ k_xd n₀` on yaw, Eq. 8.3.14'), which excites the slow WHECON pole pair of
+//! Eq. 8.3.19 for hours. The loops therefore let the filter settle on the measurements
+//! for [`SETTLING_CORNERS`]`/ω_c` before its torque reaches the thrusters: by then the
+//! start-up error has decayed by `(1 + ω_c t) e^(−ω_c t)` and the filter carries only
+//! the stationary noise of the §8.3.2 analysis.
+//!
 //! Conventions of [`crate::bias`]: the bias points along −Y_B; the wheel command is the
 //! momentum rate ḣ_wy (the body feels −ḣ_wy); the roll/yaw torques are external torques
 //! on the body, here from the thrusters.
@@ -15,6 +24,11 @@ use crate::bias::pitch::PitchController;
 use crate::bias::whecon::Whecon;
 use crate::error::{ConfigError, Problem};
 use crate::momentum::ThrusterDumping;
+
+/// Settling time of the WHECON filter after a start, in units of `1/ω_c` [-]: the
+/// start-up error left, `(1 + 10) e^(−10) = 5·10⁻⁴` of the first sample's noise, gives a
+/// roll impulse far below one modulator bit.
+pub const SETTLING_CORNERS: f64 = 10.0;
 
 /// The commands of one cycle of the bias loops.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -40,6 +54,8 @@ pub struct BiasLoops {
     dumping: ThrusterDumping,
     /// Roll and pitch filters for the guards, at the WHECON and pitch-loop corners.
     guard_filters: [LagPairDifferentiator; 2],
+    /// Time left before the WHECON torque is applied \[s\] (see the module doc).
+    settling: f64,
 }
 
 impl BiasLoops {
@@ -67,7 +83,14 @@ impl BiasLoops {
             dumping_fresh: dumping.clone(),
             dumping,
             guard_filters,
+            settling: Self::settling_time(&config),
         })
+    }
+
+    /// Time the WHECON filter settles after a start before its torque is applied,
+    /// [`SETTLING_CORNERS`]`/ω_c` \[s\].
+    fn settling_time(config: &MomentumWheelConfig) -> f64 {
+        SETTLING_CORNERS / config.whecon.filter_corner
     }
 
     /// Restarts the filters (mode entry): the next step starts at rest on its input.
@@ -75,6 +98,7 @@ impl BiasLoops {
         (self.pitch, self.whecon) = self.fresh;
         self.dumping = self.dumping_fresh.clone();
         self.guard_filters.iter_mut().for_each(LagPairDifferentiator::reset);
+        self.settling = Self::settling_time(&self.config);
     }
 
     /// Wheel momentum along its axis [N·m·s] from its speed [rad/s].
@@ -115,11 +139,43 @@ impl BiasLoops {
         // The pitch command is ḣ_wy; along an axis of sign s the motor torque is s ḣ_wy.
         let h_dot_y = self.pitch.step(e.pitch, dt).wheel_torque;
         let roll_yaw = self.whecon.step(e.roll, dt);
+        let settled = self.settling <= 0.0;
+        self.settling = (self.settling - dt).max(0.0);
+        let whecon = if settled { Vector3::new(roll_yaw.torque_x, 0.0, roll_yaw.torque_z) } else { Vector3::zeros() };
         let limit = self.config.max_torque;
         BiasCommand {
             wheel_torque: (h_dot_y * libm::copysign(1.0, axis.y)).clamp(-limit, limit),
-            thruster_torque: Vector3::new(roll_yaw.torque_x, 0.0, roll_yaw.torque_z) + dump,
+            thruster_torque: whecon + dump,
             filtered,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fsw::FswConfig;
+
+    #[test]
+    fn whecon_torque_waits_for_the_filter_to_settle_after_each_start() {
+        let config = FswConfig::example_geo().momentum_wheel.unwrap();
+        let mut loops = BiasLoops::try_new(config).unwrap();
+        let settle = SETTLING_CORNERS / config.whecon.filter_corner;
+        let earth = EarthAngles { roll: 1e-3, pitch: 0.0 };
+        let speed = config.nominal_momentum / config.inertia;
+        let dt = 0.1;
+        for _ in 0..2 {
+            let steps = (settle / dt).round() as usize;
+            for _ in 0..steps {
+                let c = loops.step(Some(&earth), speed, dt);
+                assert_eq!((c.thruster_torque.x, c.thruster_torque.z), (0.0, 0.0));
+            }
+            // Settled on a constant roll: T_cx = −k_x φ (Eq. 8.3.13), T_cz = −a_ψ T_cx.
+            let c = loops.step(Some(&earth), speed, dt);
+            let gains = config.whecon.gains;
+            assert!((c.thruster_torque.x + gains.kx * 1e-3).abs() < 1e-3 * gains.kx * 1e-3);
+            assert!((c.thruster_torque.z + gains.a_psi * c.thruster_torque.x).abs() < 1e-15);
+            loops.reset();
         }
     }
 }
