@@ -62,8 +62,19 @@ fn earth_sensor_outage_in_normal_goes_to_safe_and_back_by_telecommand() {
     }
     let (safe_at, _, cause) = *transitions.iter().find(|(_, m, _)| *m == ModeId::Safe).expect("no safe mode");
     let sun_at = sun_at.expect("safe mode never acquired the sun");
-    // Recovery: the sensor is back, one ground command.
+    // Recovery: the sensor is back, and the ground commands earth acquisition once the
+    // earth is out of its view (safe mode holds the sun only, so where the earth lies
+    // about the sun line is left to chance; the search is what this test is about).
     sim.restore_earth_sensor();
+    let restored_at = sim.t();
+    loop {
+        let out = sim.step(&[]);
+        record(&out, &mut transitions);
+        if !sim.harness.frame().earth.valid {
+            break;
+        }
+        assert!(sim.t() < restored_at + 60.0 * 60.0, "the earth stayed in the sensor's view an hour in safe mode");
+    }
     let out = sim.step(&[Telecommand::GoToMode(ModeId::EarthAcquisition)]);
     record(&out, &mut transitions);
     let recovered_at = sim.t();
