@@ -157,6 +157,7 @@ pub fn orbit(o: &edge::Orbit, mass: f64) -> Result<CowellConfig, PlantConfigErro
             sun: o.third_body.contains(&ThirdBody::Sun),
             moon: o.third_body.contains(&ThirdBody::Moon),
             srp,
+            drag: None,
         },
         epoch: o.epoch_j2000_day * DAY_S,
         initial: elements.to_state(body.mu),

@@ -53,9 +53,10 @@ use crate::dynamics::{
     MassProperties, MassPropertiesConfig, RigidBody, RigidBodyConfig, TankConfig, dcm_body_from_inertial,
 };
 use crate::eclipse::{ShadowModel, illumination};
+pub use crate::environment::ExponentialAtmosphere;
 use crate::environment::{
     Engine, EngineConfig, Surface, TiltedDipole, TiltedDipoleConfig, drag, gravity_gradient_torque, magnetic_torque,
-    quasi_constant_field_orbit, solar_pressure,
+    quasi_constant_field_orbit, solar_pressure, velocity_relative_to_atmosphere,
 };
 use crate::ephemeris::{SOLAR_PRESSURE_1AU, inverse_square, moon_position, sun_position};
 use crate::error::{PlantConfigError, Problem, positive};
@@ -69,9 +70,6 @@ use crate::sensors::{
     RateIntegratingGyroConfig, Reading, SensorTruth, StarTracker, StarTrackerConfig, SunAngles, WheelTachometer,
     WheelTachometerConfig,
 };
-
-/// Earth rotation rate, for the co-rotating atmosphere [rad/s].
-const EARTH_ROTATION_RATE: f64 = 7.292_115_9e-5;
 
 /// Geomagnetic field model.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -91,25 +89,6 @@ pub enum MagneticFieldModel {
         /// Inclination of the orbit to the geomagnetic equator, `xi_m` \[rad\].
         xi_m: f64,
     },
-}
-
-/// Exponential atmosphere `rho = rho_0 exp(-(h - h_0) / H)` co-rotating with the Earth (a
-/// project assumption; Sidi Example 2.7.1 uses a constant density, i.e. a huge `H`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ExponentialAtmosphere {
-    /// Density at the reference altitude [kg/m^3].
-    pub reference_density: f64,
-    /// Reference altitude above the equatorial radius \[m\].
-    pub reference_altitude: f64,
-    /// Scale height \[m\].
-    pub scale_height: f64,
-}
-
-impl ExponentialAtmosphere {
-    /// Density at `altitude` \[m\] [kg/m^3].
-    pub fn density(&self, altitude: f64) -> f64 {
-        self.reference_density * (-(altitude - self.reference_altitude) / self.scale_height).exp()
-    }
 }
 
 /// Which environment torques act on the attitude.
@@ -438,9 +417,7 @@ impl Environment {
             }
         };
         if let Some(a) = &config.atmosphere {
-            crate::error::non_negative("atmosphere.reference_density", a.reference_density)?;
-            crate::error::finite("atmosphere.reference_altitude", a.reference_altitude)?;
-            positive("atmosphere.scale_height", a.scale_height)?;
+            a.validate()?;
         }
         crate::error::finite3("environment.constant_torque", &config.constant_torque)?;
         Ok(Self {
@@ -507,7 +484,7 @@ impl Environment {
             }
         }
         if let Some(atmosphere) = &self.atmosphere {
-            let relative = g.velocity - Vector3::z().cross(&g.position) * EARTH_ROTATION_RATE;
+            let relative = velocity_relative_to_atmosphere(&g.position, &g.velocity);
             let density = atmosphere.density(g.position.norm() - earth_radius);
             t.drag = about_com(drag(&self.surfaces, density, &(dcm * relative)));
         }

@@ -82,7 +82,7 @@ fn frame_rate_includes_the_turn_of_the_orbit_plane_under_j2() {
     let s0 = c.state();
     c.step(h, &ThrustInput::default());
     let s1 = c.state();
-    let acc = c.acceleration(h, &s1.position, 100.0);
+    let acc = c.acceleration(h, &s1, 100.0);
     c.step(h, &ThrustInput::default());
     let s2 = c.state();
     let frame = OrbitFrame::new(&s1, &acc);

@@ -3,9 +3,10 @@
 use aocs_plant::eclipse::ShadowModel;
 use aocs_plant::ephemeris::{AU, MOON_DISTANCE, MU_MOON, MU_SUN, sun_direction};
 use aocs_plant::orbit::{
-    CentralBody, Cowell, CowellConfig, OrbitState, Perturbations, SrpConfig, ThrustInput, srp_acceleration,
-    third_body_acceleration,
+    CentralBody, Cowell, CowellConfig, DragConfig, OrbitState, Perturbations, SrpConfig, ThrustInput,
+    drag_acceleration, srp_acceleration, third_body_acceleration,
 };
+use aocs_plant::plant::ExponentialAtmosphere;
 use nalgebra::Vector3;
 
 const MU: f64 = 3.986e14;
@@ -107,17 +108,23 @@ fn cowell_adds_each_switched_perturbation() {
     let cowell = |perturbations| {
         Cowell::try_new(CowellConfig { body, perturbations, epoch, initial: start, initial_mass: 1500.0 }).unwrap()
     };
-    let all = Perturbations { j2: true, sun: true, moon: true, srp: Some(srp()) };
+    let drag = DragConfig {
+        area: 10.0,
+        drag_coefficient: 2.2,
+        atmosphere: ExponentialAtmosphere { reference_density: 1e-18, reference_altitude: 0.0, scale_height: 1e9 },
+    };
+    let all = Perturbations { j2: true, sun: true, moon: true, srp: Some(srp()), drag: Some(drag) };
     let t = 100.0;
-    let total = cowell(all).perturbing_acceleration(t, &r, 1500.0);
+    let total = cowell(all).perturbing_acceleration(t, &start, 1500.0);
     let sun = aocs_plant::ephemeris::sun_position(epoch + t);
     let moon = aocs_plant::ephemeris::moon_position(epoch + t);
     let expected = aocs_plant::orbit::j2_acceleration(&r, &body)
         + third_body_acceleration(&r, &sun, MU_SUN)
         + third_body_acceleration(&r, &moon, MU_MOON)
-        + srp_acceleration(&r, &sun, 1500.0, &srp(), body.radius);
+        + srp_acceleration(&r, &sun, 1500.0, &srp(), body.radius)
+        + drag_acceleration(&r, &start.velocity, 1500.0, &drag, body.radius);
     assert!((total - expected).norm() < 1e-20, "{total:?} vs {expected:?}");
-    assert_eq!(cowell(Perturbations::default()).perturbing_acceleration(t, &r, 1500.0), Vector3::zeros());
+    assert_eq!(cowell(Perturbations::default()).perturbing_acceleration(t, &start, 1500.0), Vector3::zeros());
     let bad = SrpConfig { pressure_coefficient: 2.5, ..srp() };
     let config = CowellConfig {
         body,
@@ -127,4 +134,6 @@ fn cowell_adds_each_switched_perturbation() {
         initial_mass: 1500.0,
     };
     assert_eq!(Cowell::try_new(config).unwrap_err().parameter, "pressure_coefficient");
+    let bad = Perturbations { drag: Some(DragConfig { area: -1.0, ..drag }), ..Perturbations::default() };
+    assert_eq!(Cowell::try_new(CowellConfig { perturbations: bad, ..config }).unwrap_err().parameter, "drag.area");
 }

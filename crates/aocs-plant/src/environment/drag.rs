@@ -3,6 +3,47 @@
 use nalgebra::Vector3;
 
 use super::surface::{ForceTorque, Surface};
+use crate::error::{PlantConfigError, finite, non_negative, positive};
+
+/// Earth rotation rate, for the co-rotating atmosphere [rad/s].
+pub const EARTH_ROTATION_RATE: f64 = 7.292_115_9e-5;
+
+/// Exponential atmosphere `rho = rho_0 exp(-(h - h_0) / H)` co-rotating with the Earth (a
+/// project assumption; Sidi Example 2.7.1 uses a constant density, i.e. a huge `H`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExponentialAtmosphere {
+    /// Density at the reference altitude [kg/m^3].
+    pub reference_density: f64,
+    /// Reference altitude above the equatorial radius \[m\].
+    pub reference_altitude: f64,
+    /// Scale height \[m\].
+    pub scale_height: f64,
+}
+
+impl ExponentialAtmosphere {
+    /// Density at `altitude` \[m\] [kg/m^3].
+    pub fn density(&self, altitude: f64) -> f64 {
+        self.reference_density * (-(altitude - self.reference_altitude) / self.scale_height).exp()
+    }
+
+    /// Checks the parameters.
+    ///
+    /// # Errors
+    /// A negative or non-finite density, a non-finite reference altitude or a
+    /// non-positive scale height.
+    pub fn validate(&self) -> Result<(), PlantConfigError> {
+        non_negative("atmosphere.reference_density", self.reference_density)?;
+        finite("atmosphere.reference_altitude", self.reference_altitude)?;
+        positive("atmosphere.scale_height", self.scale_height)?;
+        Ok(())
+    }
+}
+
+/// Velocity relative to the atmosphere co-rotating about the inertial Z axis,
+/// `v - omega_E x r` [m/s], for inertial position `r` \[m\] and velocity `v` [m/s].
+pub fn velocity_relative_to_atmosphere(r: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    v - Vector3::z().cross(r) * EARTH_ROTATION_RATE
+}
 
 /// Drag force and torque on the surfaces, body axes, for atmospheric density `density`
 /// [kg/m^3] and the spacecraft's velocity relative to the atmosphere `velocity_body`

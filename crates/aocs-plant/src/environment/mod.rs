@@ -11,7 +11,9 @@ pub mod magnetic;
 pub mod solar_pressure;
 pub mod surface;
 
-pub use drag::{circular_orbit_decay_rate, drag};
+pub use drag::{
+    EARTH_ROTATION_RATE, ExponentialAtmosphere, circular_orbit_decay_rate, drag, velocity_relative_to_atmosphere,
+};
 pub use engine::{Engine, EngineConfig};
 pub use gravity_gradient::gravity_gradient_torque;
 pub use magnetic::{TiltedDipole, TiltedDipoleConfig, magnetic_torque, quasi_constant_field_orbit};

@@ -2,7 +2,7 @@
 //! force plus the switchable perturbations, with an optional thrust and mass flow held
 //! over each step (zero-order hold), integrated by fixed-step RK4 on (r, v, m).
 
-use super::perturbations::{check_mass, j2_acceleration, srp_acceleration, third_body_acceleration};
+use super::perturbations::{check_mass, drag_acceleration, j2_acceleration, srp_acceleration, third_body_acceleration};
 use super::rk4::rk4_step;
 use super::{CentralBody, OrbitState, Perturbations};
 use crate::ephemeris::{MU_MOON, MU_SUN, moon_position, sun_position};
@@ -20,7 +20,7 @@ pub struct CowellConfig {
     pub epoch: f64,
     /// Initial inertial state.
     pub initial: OrbitState,
-    /// Initial spacecraft mass \[kg\] (SRP and thrust acceleration).
+    /// Initial spacecraft mass \[kg\] (SRP, drag and thrust acceleration).
     pub initial_mass: f64,
 }
 
@@ -47,7 +47,7 @@ impl Cowell {
     /// Builds the propagator.
     ///
     /// # Errors
-    /// Invalid body constants or SRP parameters, a non-finite epoch or initial state, or a
+    /// Invalid body constants, SRP or drag parameters, a non-finite epoch or initial state, or a
     /// non-positive initial mass.
     pub fn try_new(config: CowellConfig) -> Result<Self, PlantConfigError> {
         config.body.validate()?;
@@ -104,10 +104,11 @@ impl Cowell {
     }
 
     /// Perturbing acceleration [m/s²] (everything but the central term) at `t` [s since
-    /// start] for position `r` \[m\] and mass `mass` \[kg\].
-    pub fn perturbing_acceleration(&self, t: f64, r: &Vector3<f64>, mass: f64) -> Vector3<f64> {
+    /// start] for the inertial `state` and mass `mass` \[kg\].
+    pub fn perturbing_acceleration(&self, t: f64, state: &OrbitState, mass: f64) -> Vector3<f64> {
         let p = &self.config.perturbations;
         let epoch = self.config.epoch + t;
+        let r = &state.position;
         let mut a = Vector3::zeros();
         if p.j2 {
             a += j2_acceleration(r, &self.config.body);
@@ -124,12 +125,17 @@ impl Cowell {
         if p.moon {
             a += third_body_acceleration(r, &moon_position(epoch), MU_MOON);
         }
+        if let Some(drag) = &p.drag {
+            a += drag_acceleration(r, &state.velocity, mass, drag, self.config.body.radius);
+        }
         a
     }
 
-    /// Total gravitational and perturbing acceleration [m/s²] (no thrust).
-    pub fn acceleration(&self, t: f64, r: &Vector3<f64>, mass: f64) -> Vector3<f64> {
-        -self.config.body.mu * r / r.norm().powi(3) + self.perturbing_acceleration(t, r, mass)
+    /// Total gravitational and perturbing acceleration [m/s²] (no thrust) at `t` [s since
+    /// start] for the inertial `state` and mass `mass` \[kg\].
+    pub fn acceleration(&self, t: f64, state: &OrbitState, mass: f64) -> Vector3<f64> {
+        let r = &state.position;
+        -self.config.body.mu * r / r.norm().powi(3) + self.perturbing_acceleration(t, state, mass)
     }
 
     /// Advances by `dt` \[s\] with `thrust` held over the step. A non-positive or
@@ -154,7 +160,8 @@ impl Cowell {
         let x = [p.x, p.y, p.z, v.x, v.y, v.z, self.mass];
         let next = rk4_step(self.time, &x, dt, |t, x| {
             let [px, py, pz, vx, vy, vz, m] = *x;
-            let a = self.acceleration(t, &Vector3::new(px, py, pz), m) + input.force / m;
+            let state = OrbitState::new(Vector3::new(px, py, pz), Vector3::new(vx, vy, vz));
+            let a = self.acceleration(t, &state, m) + input.force / m;
             [vx, vy, vz, a.x, a.y, a.z, -input.mass_flow]
         });
         let [px, py, pz, vx, vy, vz, m] = next;

@@ -29,7 +29,9 @@ pub use maneuvers::{
     circularisation_delta_v, combined_plane_change_delta_v, flight_path_angle, hohmann_delta_v, plane_change_delta_v,
     vis_viva_speed,
 };
-pub use perturbations::{Perturbations, SrpConfig, j2_acceleration, srp_acceleration, third_body_acceleration};
+pub use perturbations::{
+    DragConfig, Perturbations, SrpConfig, drag_acceleration, j2_acceleration, srp_acceleration, third_body_acceleration,
+};
 pub use relative::{CwState, hill_relative_state, inertial_from_hill};
 
 use nalgebra::Vector3;

@@ -1,8 +1,10 @@
-//! Perturbing accelerations: earth oblateness J2 (Sidi §2.8.2), third bodies (§2.8.3)
-//! and solar radiation pressure (§2.8.4), each switchable.
+//! Perturbing accelerations: earth oblateness J2 (Sidi §2.8.2), third bodies (§2.8.3),
+//! solar radiation pressure (§2.8.4) and atmospheric drag (§2.7.3, Example 2.7.1), each
+//! switchable.
 
 use super::CentralBody;
 use crate::eclipse::{ShadowModel, illumination};
+use crate::environment::{ExponentialAtmosphere, velocity_relative_to_atmosphere};
 use crate::ephemeris::inverse_square;
 use crate::error::{PlantConfigError, non_negative, positive};
 use nalgebra::Vector3;
@@ -34,6 +36,30 @@ impl SrpConfig {
     }
 }
 
+/// Atmospheric drag on a cannonball spacecraft (Sidi Example 2.7.1): cross-section and
+/// drag coefficient, and the atmosphere the attitude's drag torque also uses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DragConfig {
+    /// Equivalent surface S in the direction of motion \[m²\].
+    pub area: f64,
+    /// Drag coefficient C_d [-].
+    pub drag_coefficient: f64,
+    /// Density model, co-rotating with the Earth.
+    pub atmosphere: ExponentialAtmosphere,
+}
+
+impl DragConfig {
+    /// Checks the parameters.
+    ///
+    /// # Errors
+    /// `area` and `drag_coefficient` >= 0, and as [`ExponentialAtmosphere::validate`].
+    pub fn validate(&self) -> Result<(), PlantConfigError> {
+        non_negative("drag.area", self.area)?;
+        non_negative("drag.drag_coefficient", self.drag_coefficient)?;
+        self.atmosphere.validate()
+    }
+}
+
 /// Which perturbations the Cowell propagator adds to the central force.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Perturbations {
@@ -45,15 +71,18 @@ pub struct Perturbations {
     pub moon: bool,
     /// Solar radiation pressure, when present (Sidi Eq. 2.8.23).
     pub srp: Option<SrpConfig>,
+    /// Atmospheric drag, when present (Sidi Example 2.7.1).
+    pub drag: Option<DragConfig>,
 }
 
 impl Perturbations {
-    /// Checks the SRP parameters, when SRP is on.
+    /// Checks the SRP and drag parameters, when they are on.
     ///
     /// # Errors
-    /// As [`SrpConfig::validate`].
+    /// As [`SrpConfig::validate`] and [`DragConfig::validate`].
     pub fn validate(&self) -> Result<(), PlantConfigError> {
-        self.srp.as_ref().map_or(Ok(()), SrpConfig::validate)
+        self.srp.as_ref().map_or(Ok(()), SrpConfig::validate)?;
+        self.drag.as_ref().map_or(Ok(()), DragConfig::validate)
     }
 }
 
@@ -93,6 +122,27 @@ pub fn srp_acceleration(
     let d = away.norm();
     let pressure = inverse_square(srp.pressure_at_1au, d);
     (lit * pressure * srp.area * srp.pressure_coefficient / mass) * (away / d)
+}
+
+/// Drag acceleration [m/s²] on a spacecraft of mass `mass` \[kg\] at inertial position
+/// `r` \[m\] and velocity `v` [m/s]: F = ½ ρ v² C_d S (Sidi Example 2.7.1) against the
+/// velocity relative to the co-rotating atmosphere v_rel = v − ω_E × r, so
+/// a = −½ ρ (C_d S / m) |v_rel| v_rel, with ρ at the altitude |r| − `earth_radius` \[m\].
+/// The relative velocity is the one the attitude's drag torque uses; on a circular orbit
+/// the along-track part of a then gives Eq. 2.7.17 scaled by (v_rel,along / v)².
+pub fn drag_acceleration(
+    r: &Vector3<f64>,
+    v: &Vector3<f64>,
+    mass: f64,
+    drag: &DragConfig,
+    earth_radius: f64,
+) -> Vector3<f64> {
+    if mass <= 0.0 {
+        return Vector3::zeros();
+    }
+    let relative = velocity_relative_to_atmosphere(r, v);
+    let density = drag.atmosphere.density(r.norm() - earth_radius);
+    (-0.5 * density * drag.drag_coefficient * drag.area / mass * relative.norm()) * relative
 }
 
 /// Validates a positive mass [kg].
