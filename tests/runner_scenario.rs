@@ -375,6 +375,19 @@ fn orbit_perturbation_keys_reach_the_propagator() {
     assert_eq!(given.body.j2, 1.08e-3);
     assert!(given.perturbations.srp.is_none(), "solar_pressure = true is the attitude torque only");
 
+    let drag = orbit(
+        "drag = { area_m2 = 4.0, cd = 2.2, density_kg_m3 = 3e-12, reference_altitude_m = 4e5, scale_height_m = 6e4 }",
+    );
+    let d = drag.perturbations.drag.expect("the orbit's drag");
+    assert_eq!((d.area, d.drag_coefficient), (4.0, 2.2));
+    let a = d.atmosphere;
+    assert_eq!((a.reference_density, a.reference_altitude, a.scale_height), (3e-12, 4e5, 6e4));
+    assert!(all.perturbations.drag.is_none(), "no drag without its table");
+
+    let e = err(&with(
+        "drag = { area_m2 = 4.0, cd = 2.2, density_kg_m3 = 3e-12, reference_altitude_m = 4e5, scale_height_m = 0.0 }",
+    ));
+    assert!(e.contains("orbit.drag.scale_height_m must be > 0"), "{e}");
     let e = err(&with("solar_pressure = { area_m2 = 4.0, cr = 2.5 }"));
     assert!(e.contains("orbit.solar_pressure.cr must be in [0, 2], got 2.5"), "{e}");
     let e = err(&with("j2 = -1.0e-3"));

@@ -15,11 +15,11 @@ use aocs_plant::dynamics::TankConfig;
 use aocs_plant::dynamics::{RigidBodyConfig, WheelConfig, from_scalar_last};
 use aocs_plant::eclipse::ShadowModel;
 use aocs_plant::environment::EngineConfig;
-use aocs_plant::environment::{Surface, TiltedDipoleConfig};
+use aocs_plant::environment::{ExponentialAtmosphere, Surface, TiltedDipoleConfig};
 use aocs_plant::ephemeris::SOLAR_PRESSURE_1AU;
 use aocs_plant::error::PlantConfigError;
 use aocs_plant::flex::{PanelPairConfig, TankSloshConfig};
-use aocs_plant::orbit::{CentralBody, CowellConfig, Elements, Perturbations, SrpConfig};
+use aocs_plant::orbit::{CentralBody, CowellConfig, DragConfig, Elements, Perturbations, SrpConfig};
 use aocs_plant::plant::{MagneticFieldModel, PlantEngineConfig, ThrusterConfig, TorquerConfig};
 use aocs_plant::sensors::{
     ChannelConfig, CoarseSunSensorConfig, EarthSensorConfig, FineSunSensorConfig, MagnetometerConfig, RateGyroConfig,
@@ -123,7 +123,8 @@ fn tank(t: &Tank) -> TankConfig {
 /// its J2 replaced by a given coefficient), J2 (Sidi Example 2.8.3), the third bodies of
 /// Eq. 2.8.16 and the cannonball solar pressure of Eq. 2.8.23 (P = 1358 W/m² / c at 1 AU,
 /// §2.8.4, scaled by the inverse square of the sun's distance and by the illuminated
-/// fraction of the plant's default shadow model) as the scenario switches them.
+/// fraction of the plant's default shadow model) and the drag of Example 2.7.1 as the
+/// scenario switches them.
 ///
 /// # Errors
 /// Elements out of range.
@@ -157,12 +158,22 @@ pub fn orbit(o: &edge::Orbit, mass: f64) -> Result<CowellConfig, PlantConfigErro
             sun: o.third_body.contains(&ThirdBody::Sun),
             moon: o.third_body.contains(&ThirdBody::Moon),
             srp,
-            drag: None,
+            drag: o.drag.map(drag),
         },
         epoch: o.epoch_j2000_day * DAY_S,
         initial: elements.to_state(body.mu),
         initial_mass: mass,
     })
+}
+
+/// The orbit's drag of `orbit.drag` (Sidi Example 2.7.1) with its exponential atmosphere.
+fn drag(d: edge::OrbitDrag) -> DragConfig {
+    let atmosphere = ExponentialAtmosphere {
+        reference_density: d.density_kg_m3,
+        reference_altitude: d.reference_altitude_m,
+        scale_height: d.scale_height_m,
+    };
+    DragConfig { area: d.area_m2, drag_coefficient: d.cd, atmosphere }
 }
 
 /// The tachometer of wheel `wheel`: `counts` per revolution in its gate (the plant's

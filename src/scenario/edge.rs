@@ -657,6 +657,34 @@ pub struct Orbit {
     /// once.
     #[serde(default)]
     pub third_body: Vec<ThirdBody>,
+    /// Atmospheric drag on the orbit (Sidi Example 2.7.1), when the table is present; the
+    /// attitude feels no drag torque from it.
+    #[serde(default)]
+    pub drag: Option<OrbitDrag>,
+}
+
+/// `orbit.drag = { area_m2, cd, density_kg_m3, reference_altitude_m, scale_height_m }`:
+/// F = ½ ρ v² C_d S against the velocity relative to the co-rotating atmosphere (Sidi
+/// Example 2.7.1), ρ = ρ₀ exp(−(h − h₀)/H); a scale height much larger than the decay
+/// gives the example's constant density.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct OrbitDrag {
+    /// Equivalent surface S in the direction of motion \[m²\].
+    #[schemars(extend("x-unit" = "m²"), transform = ge(0.0))]
+    pub area_m2: f64,
+    /// Drag coefficient C_d [-].
+    #[schemars(extend("x-unit" = "-"), transform = ge(0.0))]
+    pub cd: f64,
+    /// Density ρ₀ at the reference altitude [kg/m³].
+    #[schemars(extend("x-unit" = "kg/m³"), transform = ge(0.0))]
+    pub density_kg_m3: f64,
+    /// Reference altitude h₀ above the equatorial radius \[m\].
+    #[schemars(extend("x-unit" = "m"))]
+    pub reference_altitude_m: f64,
+    /// Scale height H \[m\].
+    #[schemars(extend("x-unit" = "m"), transform = gt(0.0))]
+    pub scale_height_m: f64,
 }
 
 /// `orbit.j2`: the second zonal harmonic on the orbit, switched or given.
@@ -737,6 +765,7 @@ impl Default for Orbit {
             magnetic: false,
             j2: J2::default(),
             third_body: Vec::new(),
+            drag: None,
         }
     }
 }
