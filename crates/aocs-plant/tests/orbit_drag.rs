@@ -31,7 +31,7 @@ fn circular(altitude: f64, inclination: f64, drag: DragConfig) -> Cowell {
     Cowell::try_new(CowellConfig { body: BODY, perturbations, epoch: 0.0, initial, initial_mass: MASS }).unwrap()
 }
 
-/// Osculating semi-major axis by the vis-viva integral (Sidi Eq. 2.4.14) \[m\].
+/// Osculating semi-major axis from the energy v²/2 − μ/r = −μ/(2a) (Sidi Eq. 2.4.19) \[m\].
 fn semi_major_axis(s: &OrbitState) -> f64 {
     1.0 / (2.0 / s.position.norm() - s.velocity.norm_squared() / BODY.mu)
 }
@@ -70,6 +70,21 @@ fn sidi_example_2_7_1_a_400_km_polar_orbit_decays_at_eq_2_7_17() {
     let rate0 = circular_orbit_decay_rate(density, a0, BODY.mu, CD, AREA, MASS);
     let expected = integrated_decay(a0, rate0, t);
     println!("400 km polar: decay {da:.1} m in 10 days, Eq. 2.7.17 {expected:.1} m ({:.2} m/day)", rate0 * 86_400.0);
+    assert!((da / expected - 1.0).abs() < 0.02, "{da} vs {expected}");
+}
+
+#[test]
+fn an_exponential_atmosphere_decays_at_eq_2_7_17_for_the_density_at_the_mean_altitude() {
+    // H = 60 km from 3e-12 kg/m³ at 400 km, polar: over 2 days the orbit drops ~480 m and
+    // the density rises 0.8 %; Eq. 2.7.17 at the mean semi-major axis and its density.
+    let atmosphere = ExponentialAtmosphere { reference_density: 3e-12, reference_altitude: 400e3, scale_height: 60e3 };
+    let mut cowell = circular(400e3, 90.0, DragConfig { atmosphere, ..constant(0.0) });
+    let a0 = semi_major_axis(&cowell.state());
+    let (da, t) = decay(&mut cowell, 2.0);
+    let mean = a0 + 0.5 * da;
+    let density = atmosphere.density(mean - BODY.radius);
+    let expected = circular_orbit_decay_rate(density, mean, BODY.mu, CD, AREA, MASS) * t;
+    println!("400 km polar, H = 60 km: decay {da:.2} m in 2 days, Eq. 2.7.17 at the mean altitude {expected:.2} m");
     assert!((da / expected - 1.0).abs() < 0.02, "{da} vs {expected}");
 }
 
