@@ -48,7 +48,7 @@ pub fn velocity_relative_to_atmosphere(r: &Vector3<f64>, v: &Vector3<f64>) -> Ve
 /// Drag force and torque on the surfaces, body axes, for atmospheric density `density`
 /// [kg/m^3] and the spacecraft's velocity relative to the atmosphere `velocity_body`
 /// [m/s, body axes]. Each facet facing the flow (`n . v_hat > 0`) contributes
-/// `F = -1/2 rho C_d S (n . v_hat) |v|^2 v_hat` (Sidi Eq. 2.7.16 with the projected area).
+/// `F = -1/2 rho C_d S (n . v_hat) |v|^2 v_hat` (Sidi Example 2.7.1's `F_p = ½ ρ v² C_d S`, before Eq. 2.7.17, with the projected area).
 pub fn drag(surfaces: &[Surface], density: f64, velocity_body: &Vector3<f64>) -> ForceTorque {
     let speed = velocity_body.norm();
     if speed <= 0.0 {
