@@ -23,6 +23,9 @@
 //! asserts 10 % at every octave tau whose standard error is at most 10 %/3.5, so a
 //! correct gyro fails with a probability below 5e-4 per point.
 
+mod runner_support;
+use runner_support::three_wheels;
+
 use aocs::resolve::{Overrides, resolve};
 use aocs::scenario;
 use aocs_plant::plant::{ActuatorInputs, Plant};
@@ -41,7 +44,8 @@ const RECORD_S: f64 = 6.0 * 3600.0;
 /// commanded nothing, with only the gyro, in a torque-free orbit.
 fn scenario_text() -> String {
     format!(
-        r#"
+        concat!(
+            r#"
 schema_version = 1
 name = "gyro_allan"
 [sim]
@@ -52,27 +56,19 @@ log_rate_hz = 1.0
 [spacecraft]
 mass_kg = 100.0
 inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 12.0, 0.0], [0.0, 0.0, 8.0]]
-[[spacecraft.wheels]]
-axis = [1.0, 0.0, 0.0]
-inertia_kg_m2 = 0.01
-max_torque_nm = 0.05
-max_speed_rpm = 6000.0
-[[spacecraft.wheels]]
-axis = [0.0, 1.0, 0.0]
-inertia_kg_m2 = 0.01
-max_torque_nm = 0.05
-max_speed_rpm = 6000.0
-[[spacecraft.wheels]]
-axis = [0.0, 0.0, 1.0]
-inertia_kg_m2 = 0.01
-max_torque_nm = 0.05
-max_speed_rpm = 6000.0
-[spacecraft.sensors.gyro]
+"#,
+            three_wheels!(),
+            r#"[spacecraft.sensors.gyro]
 angle_random_walk_deg_rt_h = {ARW_DEG_RT_H}
 rate_random_walk_deg_h_rt_h = {RRW_DEG_H_RT_H}
 [orbit]
 gravity_gradient = false
 "#
+        ),
+        RECORD_S = RECORD_S,
+        RATE_HZ = RATE_HZ,
+        ARW_DEG_RT_H = ARW_DEG_RT_H,
+        RRW_DEG_H_RT_H = RRW_DEG_H_RT_H,
     )
 }
 

@@ -4,12 +4,16 @@
 //! its own, whose whole tree is compared before and after; the cases that must run
 //! (planted symbolic links) check that the link's target is untouched.
 
+mod runner_support;
+use runner_support::three_wheels;
+
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// A valid scenario: three wheels and a gyro, 2 s of flight.
-const BASE: &str = r#"schema_version = 1
+const BASE: &str = concat!(
+    r#"schema_version = 1
 name = "hostile"
 [sim]
 duration_s = 2.0
@@ -21,22 +25,9 @@ mass_kg = 100.0
 inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 12.0, 0.0], [0.0, 0.0, 8.0]]
 initial_attitude_q = [0.0, 0.0, 0.0, 1.0]
 initial_rate_deg_s = [0.1, 0.0, 0.0]
-[[spacecraft.wheels]]
-axis = [1.0, 0.0, 0.0]
-inertia_kg_m2 = 0.01
-max_torque_nm = 0.05
-max_speed_rpm = 6000.0
-[[spacecraft.wheels]]
-axis = [0.0, 1.0, 0.0]
-inertia_kg_m2 = 0.01
-max_torque_nm = 0.05
-max_speed_rpm = 6000.0
-[[spacecraft.wheels]]
-axis = [0.0, 0.0, 1.0]
-inertia_kg_m2 = 0.01
-max_torque_nm = 0.05
-max_speed_rpm = 6000.0
-[spacecraft.sensors.gyro]
+"#,
+    three_wheels!(),
+    r#"[spacecraft.sensors.gyro]
 [spacecraft.sensors.star_tracker]
 [fsw]
 initial_target_euler_deg = [0.0, 0.0, 0.0]
@@ -44,7 +35,8 @@ initial_target_euler_deg = [0.0, 0.0, 0.0]
 time_s = 1.0
 command = "point_at"
 target_euler_deg = [1.0, 0.0, 0.0]
-"#;
+"#
+);
 
 /// A sandbox directory of its own for `case`, empty.
 fn sandbox(case: &str) -> PathBuf {

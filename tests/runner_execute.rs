@@ -2,6 +2,7 @@
 //! errors, the --force rule and determinism. (The closed loop has its own tests.)
 
 mod runner_support;
+use runner_support::three_wheels;
 
 use std::path::{Path, PathBuf};
 
@@ -11,7 +12,8 @@ use aocs::run::{self, Exit, RunOptions};
 use aocs::scenario;
 use runner_support::read_mcap;
 
-const SCENARIO: &str = r#"
+const SCENARIO: &str = concat!(
+    r#"
 schema_version = 1
 name = "coast"
 [sim]
@@ -22,26 +24,14 @@ log_rate_hz = 1.0
 [spacecraft]
 mass_kg = 100.0
 inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 12.0, 0.0], [0.0, 0.0, 8.0]]
-[[spacecraft.wheels]]
-axis = [1.0, 0.0, 0.0]
-inertia_kg_m2 = 0.01
-max_torque_nm = 0.05
-max_speed_rpm = 6000.0
-[[spacecraft.wheels]]
-axis = [0.0, 1.0, 0.0]
-inertia_kg_m2 = 0.01
-max_torque_nm = 0.05
-max_speed_rpm = 6000.0
-[[spacecraft.wheels]]
-axis = [0.0, 0.0, 1.0]
-inertia_kg_m2 = 0.01
-max_torque_nm = 0.05
-max_speed_rpm = 6000.0
-[spacecraft.sensors.gyro]
+"#,
+    three_wheels!(),
+    r#"[spacecraft.sensors.gyro]
 [spacecraft.sensors.star_tracker]
 [pass]
 max_final_rate_deg_s = LIMIT
-"#;
+"#
+);
 
 /// The spacecraft starts at rest and stays there: a final-rate limit of 1 deg/s holds,
 /// one of 1e-12 deg/s cannot (gyro noise keeps the rate loop working).

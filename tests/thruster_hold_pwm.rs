@@ -16,7 +16,7 @@
 //! integrator propagated exactly through each pulse and coast, the difference equation of
 //! Eq. 9.4.5, the PWM with its minimum pulse): what separates the closed loop from it is
 //! the quaternion error `2 q₄ q_v` in place of the angle (relative 1e-5 at 1°) and the
-//! plant's integration, so the sampled steady state must agree to 1% (the notes' tolerance
+//! plant's integration, so the sampled steady state must agree to 1% (the tolerance
 //! for θ_ss), the peaks and fuel to 1%. With Example 9.4.2's 0.3° RMS noise the mean error
 //! must stay within 0.12° of D/K: the attitude's noise response has an RMS below the
 //! sensor's 0.3° and a correlation time of about 1/(ξω_n) = 4.8 s, so the mean over a

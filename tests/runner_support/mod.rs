@@ -63,3 +63,29 @@ pub fn read_mcap(bytes: &[u8]) -> McapContents {
     }
     out
 }
+
+/// The small test spacecraft's three orthogonal reaction wheels (0.01 kg·m², 0.05 N·m,
+/// 6000 rpm), as `[[spacecraft.wheels]]` tables: a string literal for `concat!`.
+#[allow(unused_macros)] // each test crate uses a part of this module
+macro_rules! three_wheels {
+    () => {
+        r#"[[spacecraft.wheels]]
+axis = [1.0, 0.0, 0.0]
+inertia_kg_m2 = 0.01
+max_torque_nm = 0.05
+max_speed_rpm = 6000.0
+[[spacecraft.wheels]]
+axis = [0.0, 1.0, 0.0]
+inertia_kg_m2 = 0.01
+max_torque_nm = 0.05
+max_speed_rpm = 6000.0
+[[spacecraft.wheels]]
+axis = [0.0, 0.0, 1.0]
+inertia_kg_m2 = 0.01
+max_torque_nm = 0.05
+max_speed_rpm = 6000.0
+"#
+    };
+}
+#[allow(unused_imports)]
+pub(crate) use three_wheels;

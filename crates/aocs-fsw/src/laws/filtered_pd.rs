@@ -14,7 +14,7 @@
 //! `G₁ G = G + (ω_z/s) G`, its state is the trapezoidal integral
 //! `I_k = I_{k−1} + (ω_z T/2)(u_k + u_{k−1})`, bounded by the torque limit (no
 //! wind-up while the thrusters saturate). The output `u_k + I_k` is scaled as a vector
-//! into the torque limits (§7.4.3). With `K = ω_n² J`, `K_d = 2ξω_n J` (L6564), the
+//! into the torque limits (§7.4.3). With `K = ω_n² J`, `K_d = 2ξω_n J` (Sidi §9.4, Example 9.4.1), the
 //! steady-state error to a constant disturbance `D` is `D/K` without the integrator
 //! (Eq. 9.4.8) and zero with it.
 //!
