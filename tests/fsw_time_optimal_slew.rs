@@ -4,7 +4,7 @@
 //! with the flight software's 10 Hz cycle (zero-order hold, no computation delay) and
 //! perfect gyro and star tracker, through the runner's harness. Simulated span: 60 s.
 //!
-//! Bounds from the book and its notes: the ideal bang-bang switch is at 7.236 s and the
+//! Bounds from the book (§7.6): the ideal bang-bang switch is at 7.236 s and the
 //! rest-to-rest minimum time 2·sqrt(θ I / T_max) = 14.47 s: the first zero crossing of
 //! the error comes no later than that plus one sample, and no earlier than
 //! sqrt(2 θ I / T_max) = 10.23 s (full torque accelerating all the way); the overshoot is

@@ -1,5 +1,5 @@
 //! Reasenberg TM98-05 precession by gas-jet kicks against the plant's full rigid-body
-//! dynamics: I₃/I₁ = 1.25, θ₀ = 45°, P = 7,200 s (notes §2.5 acceptance).
+//! dynamics: I₃/I₁ = 1.25, θ₀ = 45°, P = 7,200 s (the memo's worked case).
 
 use aocs_fsw::spin::precession::{
     Kick, MAX_JETS, PairCycle, PrecessionConfig, PrecessionPlan, PrecessionPlanner, PrecessionRequest, Scheme,

@@ -104,7 +104,7 @@ fn edge_quaternions_match_both_oracles() {
 }
 
 #[test]
-fn golden_vectors_of_the_notes() {
+fn golden_vectors_of_eq_a_3_6_and_a_4_16() {
     // A_321(40, -40, -60 deg) (Eq. A.3.6) and its quaternion via A.4.16, against values
     // computed independently to six decimals.
     let a = EulerAngles::new(deg(40.0), deg(-40.0), deg(-60.0)).dcm(EulerSequence::S321).0;
