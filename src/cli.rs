@@ -8,11 +8,11 @@ use std::path::{Path, PathBuf};
 
 use clap::{Parser, Subcommand};
 
-use crate::console::OutError;
+use crate::console::written;
 use crate::interrupt::Interrupt;
 use crate::resolve::{self, Overrides};
 use crate::run::{self, Exit, RunOptions};
-use crate::scenario::{self, Scenario, ScenarioError};
+use crate::scenario::{self, Scenario, ScenarioError, Setting};
 
 /// Attitude and orbit control scenarios: run, check and list them.
 #[derive(Debug, Parser)]
@@ -47,7 +47,7 @@ pub enum Command {
     /// List the shipped scenarios in configs/ with their descriptions.
     List {
         /// Directory to list.
-        #[arg(long, default_value = "configs")]
+        #[arg(long, default_value = crate::shipped::DIR)]
         dir: PathBuf,
     },
     /// Print the reference of every scenario key (type, unit, default, range, meaning).
@@ -62,8 +62,16 @@ pub enum Command {
 /// Arguments of `aocs run`.
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
-    /// Scenario file (TOML).
+    /// Scenario file (TOML), or the name of a shipped one (`leo_rw_slew` for
+    /// configs/leo_rw_slew.toml).
     pub scenario: PathBuf,
+    /// Override a scenario key, as a TOML value (repeatable): `--set sim.duration_s=600`,
+    /// `--set 'spacecraft.initial_rate_deg_s=[1,2,3]'`; checked as the file's keys are.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<Setting>,
+    /// Also print the summary (summary.json) on stdout.
+    #[arg(long)]
+    pub json: bool,
     /// Output directory (default `out/<name>-<seed>/`).
     #[arg(short, long)]
     pub out: Option<PathBuf>,
@@ -82,7 +90,7 @@ pub struct RunArgs {
     /// Overwrite the runner's files in an existing output directory.
     #[arg(long)]
     pub force: bool,
-    /// No progress line on stderr.
+    /// Nothing on stderr but errors: no progress line, no results block.
     #[arg(short, long)]
     pub quiet: bool,
     /// Largest MCAP log to write, estimated before the first step; bytes, or with a
@@ -110,8 +118,11 @@ pub struct RunArgs {
 /// Arguments of `aocs mc`.
 #[derive(Debug, clap::Args)]
 pub struct McArgs {
-    /// Scenario file (TOML).
+    /// Scenario file (TOML), or the name of a shipped one.
     pub scenario: PathBuf,
+    /// Override a scenario key, as a TOML value (repeatable); as for `aocs run`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<Setting>,
     /// Number of runs.
     #[arg(long, default_value_t = 100)]
     pub runs: usize,
@@ -172,18 +183,6 @@ pub fn main(cli: Cli) -> Exit {
     }
 }
 
-/// `exit`, unless writing standard output failed: a closed pipe ends quietly with 0,
-/// another failure is exit 3.
-fn written(result: Result<(), OutError>, exit: Exit) -> Exit {
-    match result {
-        Ok(()) | Err(OutError::Closed) => exit,
-        Err(OutError::Failed(e)) => {
-            crate::err!("aocs: standard output: {e}");
-            Exit::Runtime
-        }
-    }
-}
-
 /// Loads `file` and resolves every variant of it: what `aocs check` accepts.
 fn load_checked(file: &Path) -> Result<Scenario, ScenarioError> {
     let s = scenario::load(file)?;
@@ -210,18 +209,13 @@ fn check(files: &[PathBuf]) -> Exit {
 }
 
 fn list(dir: &Path) -> Exit {
-    let mut files: Vec<PathBuf> = match std::fs::read_dir(dir) {
-        Ok(entries) => entries
-            .filter_map(Result::ok)
-            .map(|e| e.path())
-            .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-            .collect(),
+    let files = match crate::shipped::files(dir) {
+        Ok(files) => files,
         Err(e) => {
             crate::err!("aocs: {}: {e}", dir.display());
             return Exit::BadInput;
         }
     };
-    files.sort();
     let mut exit = Exit::Pass;
     for file in files {
         match load_checked(&file) {
@@ -239,9 +233,18 @@ fn list(dir: &Path) -> Exit {
     exit
 }
 
+/// The scenario `arg` names with `settings` applied ([`crate::shipped::find`]).
+fn load_named(arg: &Path, settings: &[Setting]) -> Result<(PathBuf, Scenario), String> {
+    let file = crate::shipped::find(arg).map_err(|e| format!("aocs: {e}"))?;
+    let scenario = scenario::load_with(&file, settings).map_err(|e| e.to_string())?;
+    Ok((file, scenario))
+}
+
 fn run_command(args: &RunArgs) -> Exit {
     let overrides = Overrides { ci: args.ci, duration: args.duration, seed: args.seed };
-    let resolved = match scenario::load(&args.scenario).and_then(|s| resolve::resolve(&s, &overrides)) {
+    let loaded = load_named(&args.scenario, &args.set)
+        .and_then(|(file, s)| resolve::resolve(&s, &overrides).map(|r| (file, r)).map_err(|e| e.to_string()));
+    let (file, resolved) = match loaded {
         Ok(r) => r,
         Err(e) => {
             crate::err!("{e}");
@@ -253,6 +256,8 @@ fn run_command(args: &RunArgs) -> Exit {
         out_dir: args.out.clone(),
         force: args.force,
         quiet: args.quiet,
+        json: args.json,
+        write_resolved: !args.set.is_empty(),
         interrupt_after_steps: args.test_interrupt_after_steps,
         fail_summary_write: args.test_fail_summary_write,
         timing_start,
@@ -265,7 +270,7 @@ fn run_command(args: &RunArgs) -> Exit {
         crate::err!("{}: {message}", resolved.spec.file);
         return Exit::BadInput;
     }
-    if let Err((code, message)) = run::prepare_dir(&dir, &args.scenario, args.force) {
+    if let Err((code, message)) = run::prepare_dir(&dir, &file, args.force) {
         crate::err!("aocs: {message}");
         return code;
     }
@@ -274,8 +279,8 @@ fn run_command(args: &RunArgs) -> Exit {
 }
 
 fn mc_command(args: &McArgs) -> Exit {
-    let scenario = match scenario::load(&args.scenario) {
-        Ok(s) => s,
+    let (file, scenario) = match load_named(&args.scenario, &args.set) {
+        Ok(loaded) => loaded,
         Err(e) => {
             crate::err!("{e}");
             return Exit::BadInput;
@@ -308,7 +313,7 @@ fn mc_command(args: &McArgs) -> Exit {
             crate::err!("aocs: {}: no runs.csv to resume", dir.display());
             return Exit::BadInput;
         }
-    } else if let Err((code, message)) = run::prepare_dir(&dir, &args.scenario, args.force) {
+    } else if let Err((code, message)) = run::prepare_dir(&dir, &file, args.force) {
         crate::err!("aocs: {message}");
         return code;
     }

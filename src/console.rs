@@ -27,6 +27,18 @@ pub fn out(text: fmt::Arguments<'_>) -> Result<(), OutError> {
     })
 }
 
+/// `exit`, unless writing standard output failed (`result`): a closed pipe ends quietly
+/// with `exit`, another failure is exit 3.
+pub fn written(result: Result<(), OutError>, exit: crate::run::Exit) -> crate::run::Exit {
+    match result {
+        Ok(()) | Err(OutError::Closed) => exit,
+        Err(OutError::Failed(e)) => {
+            crate::err!("aocs: standard output: {e}");
+            crate::run::Exit::Runtime
+        }
+    }
+}
+
 /// Writes a line to standard error, ignoring failure.
 pub fn error(text: fmt::Arguments<'_>) {
     let _ = writeln!(std::io::stderr().lock(), "{text}");

@@ -30,5 +30,6 @@ pub mod report;
 pub mod resolve;
 pub mod run;
 pub mod scenario;
+pub mod shipped;
 pub mod telemetry;
 pub mod timing;

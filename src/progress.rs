@@ -1,12 +1,29 @@
-//! The progress line on stderr: simulated time, mode and speed (simulated over wall
-//! time). Shown only when stderr is a terminal and `--quiet` is not given; wall-clock
-//! quantities go nowhere else.
+//! The progress line on stderr: simulated time, mode, speed (simulated over wall time)
+//! and the wall time left. Shown only when stderr is a terminal and `--quiet` is not
+//! given; wall-clock quantities go nowhere else.
+//!
+//! Written by hand rather than with a progress-bar library: one line redrawn with `\r`
+//! at most every 200 ms is all it takes, and the campaign's line
+//! ([`crate::monte_carlo::progress`]) shares [`eta`].
 
 use std::io::{IsTerminal, Write};
 use std::time::{Duration, Instant};
 
 /// Minimum wall time between redraws.
 const REDRAW: Duration = Duration::from_millis(200);
+
+/// `ETA m:ss` (or `h:mm:ss`) for `seconds` of wall time left; `ETA -` while unknown.
+pub fn eta(seconds: f64) -> String {
+    if !(seconds.is_finite() && seconds >= 0.0) {
+        return "ETA -".to_owned();
+    }
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let s = seconds.round() as u64;
+    match s / 3600 {
+        0 => format!("ETA {}:{:02}", s / 60, s % 60),
+        h => format!("ETA {h}:{:02}:{:02}", s / 60 % 60, s % 60),
+    }
+}
 
 /// A progress line that redraws itself at most every 200 ms.
 #[derive(Debug)]
@@ -32,12 +49,13 @@ impl Progress {
         self.last = Some(Instant::now());
         let wall = self.start.elapsed().as_secs_f64().max(1e-9);
         let pct = 100.0 * time / self.duration.max(1e-9);
+        let speed = time / wall;
         let mut err = std::io::stderr().lock();
         let _ = write!(
             err,
-            "\r\x1b[K{time:10.1} / {:.1} s ({pct:5.1}%)  mode {mode:<22} {:8.0}x real time",
+            "\r\x1b[K{time:10.1} / {:.1} s ({pct:5.1}%)  mode {mode:<22} {speed:8.0}x real time  {}",
             self.duration,
-            time / wall
+            eta((self.duration - time) / speed)
         );
         let _ = err.flush();
     }
@@ -47,5 +65,18 @@ impl Progress {
         if self.enabled {
             crate::err!("\r\x1b[Kdone in {:.2} s wall time", self.start.elapsed().as_secs_f64());
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::eta;
+
+    #[test]
+    fn eta_reads_as_a_clock() {
+        assert_eq!(eta(59.4), "ETA 0:59");
+        assert_eq!(eta(200.0), "ETA 3:20");
+        assert_eq!(eta(3725.0), "ETA 1:02:05");
+        assert_eq!(eta(f64::INFINITY), "ETA -");
     }
 }

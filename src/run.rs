@@ -12,10 +12,11 @@ use std::path::{Path, PathBuf};
 
 use crate::closed_loop::{Harness, SimulationError};
 use crate::interrupt::{Interrupt, Signal};
-use crate::output::{self, MCAP_FILE, SUMMARY_FILE};
+use crate::output::{self, MCAP_FILE, RESOLVED_FILE, SUMMARY_FILE};
 use crate::progress::Progress;
 use crate::report::plots::{self, PlotOptions};
 use crate::report::record::Record;
+use crate::report::results;
 use crate::report::summary::{self, ExitReason, RunId};
 use crate::resolve::{Resolved, RunSpec};
 use crate::telemetry::sink::LogFile;
@@ -137,8 +138,12 @@ pub struct RunOptions {
     pub out_dir: Option<PathBuf>,
     /// Overwrite an existing output directory.
     pub force: bool,
-    /// No progress line.
+    /// Nothing on stderr but errors: no progress line, no results block.
     pub quiet: bool,
+    /// Print the summary on stdout too, as `summary.json` holds it.
+    pub json: bool,
+    /// Write the scenario as run ([`RunSpec::text`]) as `resolved.toml` (for `--set`).
+    pub write_resolved: bool,
     /// Test hook: behave as if SIGINT arrived after this many steps.
     pub interrupt_after_steps: Option<u64>,
     /// Test hook: fail the summary write with an I/O error.
@@ -223,17 +228,17 @@ pub fn prepare_dir(dir: &Path, scenario_file: &Path, force: bool) -> Result<(), 
     output::remove_entries(dir, &names).map_err(|e| (Exit::Runtime, format!("cannot clear the output directory: {e}")))
 }
 
-/// Writes the plots of the finished log `mcap_path` into `dir`; false after reporting a
-/// failure on stderr, naming the file.
-fn write_plots(id: &RunId<'_>, options: &RunOptions, mcap_path: &Path, dir: &Path) -> bool {
+/// Writes the plots of the finished log `mcap_path` into `dir` and returns their paths;
+/// `None` after reporting a failure on stderr, naming the file.
+fn write_plots(id: &RunId<'_>, options: &RunOptions, mcap_path: &Path, dir: &Path) -> Option<Vec<PathBuf>> {
     let ci = if id.ci { " (ci)" } else { "" };
     let plot_options =
         PlotOptions { title: format!("{}{ci}, seed {}", id.scenario, id.seed), fail_write: options.fail_plot_write };
     match plots::write_all(mcap_path, dir, &plot_options) {
-        Ok(_) => true,
+        Ok(files) => Some(files),
         Err(e) => {
             crate::err!("aocs: {e}");
-            false
+            None
         }
     }
 }
@@ -262,6 +267,14 @@ pub fn execute_on(spec: &RunSpec, h: &mut Harness, options: &RunOptions, dir: &P
         seed: spec.seed,
         ci: spec.ci,
     };
+    let mut files = Vec::new();
+    if options.write_resolved {
+        if let Err(e) = output::write_atomic(dir, RESOLVED_FILE, spec.text.as_bytes()) {
+            crate::err!("aocs: {}: {e}", dir.join(RESOLVED_FILE).display());
+            return Exit::Runtime;
+        }
+        files.push(dir.join(RESOLVED_FILE));
+    }
     let mcap_path = dir.join(MCAP_FILE);
     let mut log = match output::create_new(dir, MCAP_FILE)
         .map_err(|e| e.to_string())
@@ -311,23 +324,35 @@ pub fn execute_on(spec: &RunSpec, h: &mut Harness, options: &RunOptions, dir: &P
         crate::err!("aocs: {}: {e}", summary_path.display());
         return Exit::Runtime;
     }
-    if options.plots && !write_plots(&id, options, &mcap_path, dir) {
-        code = Exit::Runtime;
+    if options.plots {
+        match write_plots(&id, options, &mcap_path, dir) {
+            Some(plots) => files.extend(plots),
+            None => code = Exit::Runtime,
+        }
     }
+    files.splice(0..0, [mcap_path, summary_path]);
     if code == Exit::Pass && !summary::passed(&summary) {
         code = Exit::Fail;
-        if options.quiet {
-            return code;
-        }
-        crate::err!("aocs: {}: pass criteria failed", spec.file);
-        for (k, v) in summary.iter().filter(|(k, v)| k.ends_with(".verdict") && v.as_str() == Some("fail")) {
-            let name = k.trim_end_matches(".verdict");
-            crate::err!(
-                "  {name}: value {} limit {} ({v})",
-                summary[&format!("{name}.value")],
-                summary[&format!("{name}.limit")]
-            );
-        }
+    }
+    report(&summary, criteria, dir, &files, options, code)
+}
+
+/// The end of a run on the terminal: the results block on stderr unless `quiet`, the
+/// summary on stdout with `json`. Returns `code`, or exit 3 if stdout failed.
+fn report(
+    summary: &serde_json::Map<String, serde_json::Value>,
+    criteria: &crate::resolve::Criteria,
+    dir: &Path,
+    files: &[PathBuf],
+    options: &RunOptions,
+    code: Exit,
+) -> Exit {
+    if !options.quiet {
+        let context = results::Context { pointing_after: criteria.pointing_after, dir, files };
+        crate::err!("{}", results::block(summary, &context));
+    }
+    if options.json {
+        return crate::console::written(crate::console::out(format_args!("{}", summary::to_text(summary))), code);
     }
     code
 }

@@ -78,7 +78,7 @@ impl McOptions {
 /// re-parsed: see [`replay`]; the text is kept so that errors point into the file).
 pub fn run_scenario(s: &Scenario, seed: u64, k: usize) -> Scenario {
     let edge = draw(&s.edge, run_seed(seed, k as u64));
-    Scenario { file: format!("{}#run-{k}", s.file), text: s.text.clone(), edge }
+    Scenario { file: format!("{}#run-{k}", s.file), text: s.text.clone(), edge, settings: s.settings.clone() }
 }
 
 /// Runs `s` closed loop with no MCAP file and returns its summary.

@@ -1,5 +1,5 @@
 //! The campaign's progress line on stderr: runs done, pass rate so far, runs per wall
-//! second and the time left. Shown only on a terminal and without `--quiet`; like the
+//! second and the wall time left ([`crate::progress::eta`]). Shown only on a terminal and without `--quiet`; like the
 //! runner's, wall-clock quantities go nowhere else.
 
 use std::io::{IsTerminal, Write};
@@ -53,11 +53,11 @@ impl CampaignProgress {
         let mut err = std::io::stderr().lock();
         let _ = write!(
             err,
-            "\r\x1b[Krun {done}/{} ({:5.1}%)  passed {:5.1}%  {rate:7.1} runs/s  {:6.1} s left",
+            "\r\x1b[Krun {done}/{} ({:5.1}%)  passed {:5.1}%  {rate:7.1} runs/s  {}",
             self.total,
             100.0 * d / t,
             100.0 * p / d,
-            (t - d) / rate
+            crate::progress::eta((t - d) / rate)
         );
         let _ = err.flush();
     }

@@ -232,15 +232,21 @@ pub fn passed(summary: &Map<String, Value>) -> bool {
     summary.get("passed") == Some(&Value::Bool(true))
 }
 
-/// Writes the summary as pretty JSON with a trailing newline to `dir/name`, atomically
-/// (a reader sees the whole file or none).
+/// Writes the summary ([`to_text`]) to `dir/name`, atomically (a reader sees the whole
+/// file or none).
 ///
 /// # Errors
 /// The I/O error.
 pub fn write(dir: &std::path::Path, name: &str, summary: &Map<String, Value>) -> std::io::Result<()> {
-    let mut text = serde_json::to_string_pretty(summary).map_err(std::io::Error::other)?;
+    crate::output::write_atomic(dir, name, to_text(summary).as_bytes())
+}
+
+/// The summary as pretty JSON with a trailing newline: the bytes of `summary.json`.
+pub fn to_text(summary: &Map<String, Value>) -> String {
+    // A map of JSON values with string keys always serialises.
+    let mut text = serde_json::to_string_pretty(summary).unwrap_or_default();
     text.push('\n');
-    crate::output::write_atomic(dir, name, text.as_bytes())
+    text
 }
 
 #[cfg(test)]

@@ -143,7 +143,7 @@ pub fn fsw_constructions() -> u64 {
 /// # Errors
 /// The first problem found, as `file:line:col: key message`.
 pub fn resolve(scenario: &Scenario, overrides: &Overrides) -> Result<Resolved, ScenarioError> {
-    let index = SpanIndex::parse(&scenario.text).ok();
+    let index = scenario.index().ok();
     let at = |(path, message): Failure| match &index {
         Some(index) => ScenarioError::at(&scenario.file, index, &path, message),
         None => ScenarioError::file(&scenario.file, format!("{path} {message}")),
@@ -187,7 +187,7 @@ pub fn resolve(scenario: &Scenario, overrides: &Overrides) -> Result<Resolved, S
         spec: RunSpec {
             name: edge.name.clone(),
             file: scenario.file.clone(),
-            text: scenario.text.clone(),
+            text: scenario.text_as_run().map_err(|e| ScenarioError::file(&scenario.file, e.to_string()))?,
             seed,
             ci: overrides.ci,
             duration: variant.duration,

@@ -39,8 +39,14 @@ impl ScenarioError {
         Self { file: file.to_owned(), line: 0, col: 0, key: String::new(), message: message.into() }
     }
 
-    /// An error about the value at `path`, located through `index`.
+    /// An error about the value at `path`, located through `index`; one about a key a
+    /// `--set` setting wrote names the setting instead of a line.
     pub fn at(file: &str, index: &SpanIndex<'_>, path: &KeyPath, message: impl Into<String>) -> Self {
+        if let Some(setting) = index.setting_for(path) {
+            let key = path.to_string();
+            let message = format!("--set {}: {key} {}", setting.arg, message.into());
+            return Self { file: file.to_owned(), line: 0, col: 0, key, message };
+        }
         let (line, col) = index.line_col(index.span_of(path).start);
         Self { file: file.to_owned(), line, col, key: path.to_string(), message: message.into() }
     }

@@ -10,6 +10,8 @@ use std::ops::Range;
 use toml::Spanned;
 use toml::de::{DeTable, DeValue};
 
+use super::setting::Setting;
+
 /// One step of a key path: a table key or an array index.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Segment {
@@ -44,6 +46,11 @@ impl KeyPath {
             }
         }
         Self(segments)
+    }
+
+    /// Whether this path is `prefix` or lies under it.
+    pub fn starts_with(&self, prefix: &KeyPath) -> bool {
+        self.0.starts_with(&prefix.0)
     }
 
     /// This path extended by a key.
@@ -98,10 +105,12 @@ impl fmt::Display for KeyPath {
     }
 }
 
-/// Byte spans of every key and value of a parsed TOML document.
+/// Byte spans of every key and value of a parsed TOML document, and the `--set`
+/// settings applied over it (whose keys have no span in it).
 pub struct SpanIndex<'i> {
     root: Spanned<DeTable<'i>>,
     text: &'i str,
+    settings: &'i [Setting],
 }
 
 impl<'i> SpanIndex<'i> {
@@ -110,7 +119,20 @@ impl<'i> SpanIndex<'i> {
     /// # Errors
     /// The TOML syntax error, with its span.
     pub fn parse(text: &'i str) -> Result<Self, toml::de::Error> {
-        Ok(Self { root: DeTable::parse(text)?, text })
+        Ok(Self { root: DeTable::parse(text)?, text, settings: &[] })
+    }
+
+    /// This index with `settings` applied over the document.
+    #[must_use]
+    pub fn with_settings(self, settings: &'i [Setting]) -> Self {
+        Self { settings, ..self }
+    }
+
+    /// The last setting that wrote `path` or a key under it, or that made the key
+    /// (a setting under a `path` the file does not have).
+    pub fn setting_for(&self, path: &KeyPath) -> Option<&'i Setting> {
+        let made = !path.0.is_empty() && self.deepest(path).1 < path.0.len();
+        self.settings.iter().rev().find(|s| path.starts_with(&s.path) || (made && s.path.starts_with(path)))
     }
 
     /// The source text.
@@ -127,7 +149,13 @@ impl<'i> SpanIndex<'i> {
     /// document's start for an empty or unknown path). Points at the key for tables so a
     /// missing-key error lands on the table header.
     pub fn span_of(&self, path: &KeyPath) -> Range<usize> {
+        self.deepest(path).0
+    }
+
+    /// The span [`Self::span_of`] gives and how many segments of `path` exist.
+    fn deepest(&self, path: &KeyPath) -> (Range<usize>, usize) {
         let mut best: Range<usize> = 0..0;
+        let mut depth = 0;
         let mut current: Option<&DeValue<'i>> = None;
         let mut table: Option<&DeTable<'i>> = Some(self.root.get_ref());
         for segment in &path.0 {
@@ -147,10 +175,11 @@ impl<'i> SpanIndex<'i> {
             if !(span.start == 0 && span.end == 0) {
                 best = span;
             }
+            depth += 1;
             current = Some(value.get_ref());
             table = value.get_ref().as_table();
         }
-        best
+        (best, depth)
     }
 
     /// The deepest key path whose key or value span contains byte `offset`. (The
