@@ -26,7 +26,8 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Run a scenario closed loop; writes run.mcap and summary.json.
+    /// Run a scenario closed loop; writes run.mcap and summary.json and ends with a
+    /// results block (criteria, key figures, files) on stderr.
     ///
     /// Exit codes: 0 pass, 1 pass criteria failed, 2 bad input, 3 runtime or I/O
     /// error, 130 interrupted.

@@ -201,6 +201,7 @@ fn a_bad_override_is_named_in_the_error_not_a_line_of_the_file() {
     for (arg, after) in [
         ("fsw.pointing.damping=-1", "fsw.pointing.damping must be"),
         ("sim.bogus=1", "sim.bogus is not a known key"),
+        ("fsw.nosuch.x=1", "fsw.nosuch is not a known key"),
         ("sim.duration_s=soon", "sim.duration_s "),
         ("spacecraft.initial_rate_deg_s=[1,2]", "spacecraft.initial_rate_deg_s invalid length 2"),
         ("sim.fsw_rate_hz=3", "sim.fsw_rate_hz "),
