@@ -297,6 +297,105 @@ fn key_reference_rows_are_well_formed_and_list_every_key_with_its_unit_and_choic
     assert!(text.contains("| `fsw.spin.anc.axes` | one of x \\| y \\| both | - | `\"both\"` | - |"), "{text}");
 }
 
+/// The choices of a resolved schema: its `enum`, or a `oneOf` of `const`s.
+fn enum_of(s: &Value) -> Vec<String> {
+    if let Some(e) = s.get("enum").and_then(Value::as_array) {
+        return e.iter().map(|v| v.as_str().unwrap().to_owned()).collect();
+    }
+    let alts = s.get("oneOf").and_then(Value::as_array).into_iter().flatten();
+    let consts: Option<Vec<String>> =
+        alts.map(|a| resolve(a).get("const").and_then(Value::as_str).map(str::to_owned)).collect();
+    consts.unwrap_or_default()
+}
+
+/// Every key pattern whose value (or whose elements) the JSON Schema enumerates, with its
+/// choices, found by walking the schema's properties (not through `schema::keys`).
+fn enumerated(schema: &Value, prefix: &str, out: &mut Vec<(String, Vec<String>)>) {
+    for (name, property) in resolve(schema).get("properties").and_then(Value::as_object).into_iter().flatten() {
+        let path = format!("{prefix}{name}");
+        let s = resolve(property);
+        let items = s.get("items").map(resolve);
+        let choices = match enum_of(s) {
+            c if c.is_empty() => items.map(enum_of).unwrap_or_default(),
+            c => c,
+        };
+        if !choices.is_empty() {
+            out.push((path.clone(), choices));
+        }
+        let alternatives = s.get("anyOf").and_then(Value::as_array).into_iter().flatten().map(resolve);
+        let tables = std::iter::once(s).chain(alternatives).filter(|t| t.get("properties").is_some());
+        for t in tables {
+            enumerated(t, &format!("{path}."), out);
+        }
+        if let Some(items) = items.filter(|i| i.get("properties").is_some()) {
+            enumerated(items, &format!("{path}[]."), out);
+        }
+    }
+}
+
+/// The cells of a Markdown row, split at its unescaped `|`.
+fn cells(row: &str) -> Vec<String> {
+    let mut out = vec![String::new()];
+    let mut chars = row.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '\\' if chars.peek() == Some(&'|') => out.last_mut().unwrap().push(chars.next().unwrap()),
+            '|' => out.push(String::new()),
+            c => out.last_mut().unwrap().push(c),
+        }
+    }
+    out.iter().map(|c| c.trim().to_owned()).collect()
+}
+
+#[test]
+fn every_enumerated_key_of_the_json_schema_lists_all_its_choices_in_the_reference() {
+    let mut found = Vec::new();
+    enumerated(json_schema(), "", &mut found);
+    let text = schema::reference();
+    for (path, choices) in &found {
+        let row =
+            text.lines().find(|r| r.starts_with(&format!("| `{path}` |"))).unwrap_or_else(|| panic!("no row {path}"));
+        let kind = &cells(row)[2];
+        let listed: Vec<&str> =
+            kind.trim_start_matches('[').trim_end_matches(']').trim_start_matches("one of ").split(" | ").collect();
+        assert_eq!(listed, *choices, "{path}: {row}");
+    }
+    // The names the flight software defines, not only serde enums: every mode, fault and
+    // sensor name a key takes.
+    let of = |p: &str| &found.iter().find(|(k, _)| k == p).unwrap_or_else(|| panic!("{p} lists no choices")).1;
+    let modes: Vec<&str> = aocs_fsw::modes::ModeId::ALL.iter().map(|m| m.name()).collect();
+    let faults: Vec<&str> = aocs_fsw::modes::Fault::ALL.iter().map(|f| f.name()).collect();
+    for key in [
+        "fsw.initial_mode",
+        "fsw.modes[].mode",
+        "fsw.modes[].timeout_to",
+        "fsw.modes[].transitions[].to",
+        "timeline[].mode",
+        "pass.final_mode",
+        "pass.mode_sequence",
+        "ci.pass.final_mode",
+        "ci.pass.mode_sequence",
+    ] {
+        assert_eq!(of(key), &modes, "{key}");
+    }
+    assert_eq!(of("fsw.modes[].safe_on"), &faults);
+    assert_eq!(of("fsw.modes[].transitions[].sensor"), of("faults[].sensor"));
+    // The walk found every key the reference marks as enumerated.
+    assert_eq!(found.len(), keys().iter().filter(|k| !k.choices.is_empty()).count());
+    assert!(found.len() >= 25, "{} enumerated keys", found.len());
+}
+
+#[test]
+fn an_unknown_name_is_rejected_at_its_key_with_the_choices() {
+    for (key, value) in [("fsw.initial_mode", "fine_pointin"), ("fsw.modes[0].safe_on[0]", "sun_lots")] {
+        let e = parse(&with_value(&KeyPath::parse(key), toml::Value::String(value.into()), false)).expect_err(key);
+        assert_eq!(e.key, key, "{e}");
+        let first = if key.contains("safe_on") { "non_finite_input" } else { "standby" };
+        assert!(e.message.starts_with(&format!("must be one of \"{first}\", ")), "{e}");
+        assert!(e.message.ends_with(&format!(", got \"{value}\"")), "{e}");
+    }
+}
+
 /// A bounded number of [`full_document`].
 struct Bounded {
     path: KeyPath,

@@ -24,7 +24,7 @@ use super::consistency::{Failure, arguments};
 use super::fsw_mission;
 use super::units::{arcsec, deg, quaternion_321, rpm};
 use crate::scenario::KeyPath;
-use crate::scenario::edge::ScenarioFile;
+use crate::scenario::edge::{ScenarioFile, SensorKind};
 use crate::scenario::edge_fsw::{self, GuardKind, Saturation};
 
 fn at(text: &str) -> KeyPath {
@@ -45,19 +45,16 @@ fn fault(path: KeyPath, name: &str) -> Result<Fault, Failure> {
     })
 }
 
-fn sensor(path: KeyPath, name: &str) -> Result<Sensor, Failure> {
-    const NAMES: [(&str, Sensor); 6] = [
-        ("gyro", Sensor::Gyro),
-        ("star_tracker", Sensor::StarTracker),
-        ("sun_sensor", Sensor::Sun),
-        ("coarse_sun_sensor", Sensor::CoarseSun),
-        ("earth_sensor", Sensor::Earth),
-        ("magnetometer", Sensor::Magnetometer),
-    ];
-    NAMES.iter().find(|(n, _)| *n == name).map(|(_, s)| *s).ok_or_else(|| {
-        let names: Vec<&str> = NAMES.iter().map(|(n, _)| *n).collect();
-        (path, format!("must be a sensor name ({}), got \"{name}\"", names.join(", ")))
-    })
+/// The flight software's name of a sensor.
+fn sensor(kind: SensorKind) -> Sensor {
+    match kind {
+        SensorKind::Gyro => Sensor::Gyro,
+        SensorKind::StarTracker => Sensor::StarTracker,
+        SensorKind::SunSensor => Sensor::Sun,
+        SensorKind::CoarseSunSensor => Sensor::CoarseSun,
+        SensorKind::EarthSensor => Sensor::Earth,
+        SensorKind::Magnetometer => Sensor::Magnetometer,
+    }
 }
 
 fn v3(a: [f64; 3]) -> Vector3 {
@@ -90,7 +87,8 @@ fn guard(path: &KeyPath, t: &edge_fsw::Transition) -> Result<Guard, Failure> {
             Guard::AttitudeAndRateBelow { attitude: deg(g(t.attitude_deg)), rate: deg(g(t.rate_deg_s)) }
         }
         GuardKind::RateBelow => Guard::RateBelow(deg(g(t.rate_deg_s))),
-        GuardKind::SensorValid => Guard::SensorValid(sensor(path.key("sensor"), t.sensor.as_deref().unwrap_or(""))?),
+        // `arguments` made sure the sensor is given.
+        GuardKind::SensorValid => Guard::SensorValid(sensor(t.sensor.unwrap_or(SensorKind::Gyro))),
         GuardKind::ElapsedInMode => Guard::ElapsedInMode(g(t.elapsed_s)),
         GuardKind::AtTime => Guard::AtTime(g(t.at_s)),
         GuardKind::WheelAtSpeed => Guard::WheelAtSpeed(g(t.wheel_fraction)),

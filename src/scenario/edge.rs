@@ -10,12 +10,14 @@
 //! `#[schemars(extend("x-unit" = "s"))]` its unit (on every numeric key, `-` when
 //! dimensionless; it applies to every number under the key) and a bound transform
 //! ([`gt`], [`ge`], [`closed`], [`half_open`]) its range, applied to each element of an
-//! array. `aocs schema`, the range checks and `schema/scenario.schema.json` come from
-//! that schema.
+//! array; a string key that takes a flight-software name has a [`names`] transform,
+//! its choices. `aocs schema`, the range checks and `schema/scenario.schema.json` come
+//! from that schema.
 
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use super::names;
 use super::schema::{closed, ge, gt, half_open, le};
 
 /// The scenario schema version this build reads.
@@ -788,6 +790,7 @@ pub struct TimelineEntry {
     pub command: CommandKind,
     /// Target mode, a flight-software mode name (`set_mode`).
     #[serde(default)]
+    #[schemars(transform = names::modes)]
     pub mode: Option<String>,
     /// Target attitude, body from inertial, as roll, pitch, yaw of the 3-2-1 sequence
     /// (`point_at`) \[deg\].
@@ -877,7 +880,7 @@ pub enum FaultKind {
     ThrusterStuckOff,
 }
 
-/// Sensors a fault can address.
+/// A sensor, by the name of its table (what a fault or a `sensor_valid` guard addresses).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum SensorKind {
@@ -901,10 +904,12 @@ pub enum SensorKind {
 pub struct Pass {
     /// Mode the run must end in (a mode name).
     #[serde(default)]
+    #[schemars(transform = names::modes)]
     pub final_mode: Option<String>,
     /// Modes the run must enter in this order, from its initial mode (others may come
     /// between).
     #[serde(default)]
+    #[schemars(transform = names::modes)]
     pub mode_sequence: Option<Vec<String>>,
     /// Largest allowed attitude error on any axis after `pointing_after_s` \[deg\].
     #[serde(default)]

@@ -5,7 +5,9 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use super::edge::SensorKind;
 use super::edge_mission::{ApogeeBoost, MomentumWheel, Spin, Thrusters};
+use super::names;
 use super::schema::{closed, ge, gt, half_open};
 
 /// `[fsw]`.
@@ -14,6 +16,7 @@ use super::schema::{closed, ge, gt, half_open};
 pub struct Fsw {
     /// Mode the flight software starts in (a mode name).
     #[serde(default = "default_initial_mode")]
+    #[schemars(transform = names::modes)]
     pub initial_mode: String,
     /// Initial pointing target, body from inertial, roll-pitch-yaw of the 3-2-1
     /// sequence \[deg\].
@@ -291,6 +294,7 @@ fn default_min_field_t() -> f64 {
 #[serde(deny_unknown_fields)]
 pub struct ModeRules {
     /// The mode (a mode name).
+    #[schemars(transform = names::modes)]
     pub mode: String,
     /// Transitions out of the mode, evaluated in order (at most 4).
     #[serde(default)]
@@ -301,6 +305,7 @@ pub struct ModeRules {
     pub timeout_s: Option<f64>,
     /// Mode entered when the watchdog expires.
     #[serde(default)]
+    #[schemars(transform = names::modes)]
     pub timeout_to: Option<String>,
     /// Attitude error that sends the mode to `safe` \[deg\].
     #[serde(default)]
@@ -312,6 +317,7 @@ pub struct ModeRules {
     pub max_rate_deg_s: Option<f64>,
     /// Faults (names) that send the mode to `safe`.
     #[serde(default)]
+    #[schemars(transform = names::faults)]
     pub safe_on: Vec<String>,
     /// Persistence of a fault or limit violation before the fallback \[s\].
     #[serde(default)]
@@ -491,6 +497,7 @@ pub enum GuardKind {
 #[serde(deny_unknown_fields)]
 pub struct Transition {
     /// Mode entered.
+    #[schemars(transform = names::modes)]
     pub to: String,
     /// Condition.
     pub guard: GuardKind,
@@ -508,7 +515,7 @@ pub struct Transition {
     pub rate_deg_s: Option<f64>,
     /// Sensor that must be valid (`sensor_valid`).
     #[serde(default)]
-    pub sensor: Option<String>,
+    pub sensor: Option<SensorKind>,
     /// Time in mode (`elapsed_in_mode`) \[s\].
     #[serde(default)]
     #[schemars(extend("x-unit" = "s"), transform = ge(0.0))]

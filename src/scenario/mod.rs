@@ -4,7 +4,7 @@
 //! [`load`] reads a file and returns a [`Scenario`] or one [`ScenarioError`] that names
 //! `file:line:col` and the dotted key. The steps, in order: TOML syntax (spans kept),
 //! `schema_version`, the edge types ([`edge`], unknown keys rejected), the value ranges
-//! of their JSON Schema ([`schema`]). Checks of the set-up as a whole belong to the next
+//! and choices of their JSON Schema ([`schema`]). Checks of the set-up as a whole belong to the next
 //! stage, [`crate::resolve`].
 
 pub mod edge;
@@ -14,6 +14,7 @@ pub mod edge_mission;
 pub mod edge_structure;
 pub mod error;
 pub mod log_group;
+pub mod names;
 pub mod path;
 pub mod schema;
 
@@ -76,7 +77,7 @@ pub fn parse(file: &str, text: &str) -> Result<Scenario, ScenarioError> {
     let doc: toml::Table = toml::from_str(text).map_err(|e| ScenarioError::syntax(file, text, &e))?;
     check_version(file, &index, &doc)?;
     let edge: ScenarioFile = toml::from_str(text).map_err(|e| ScenarioError::serde(file, &index, &e))?;
-    schema::check_ranges(file, &index, &doc)?;
+    schema::check_values(file, &index, &doc)?;
     Ok(Scenario { file: file.to_owned(), text: text.to_owned(), edge })
 }
 

@@ -1,5 +1,5 @@
 //! The scenario's JSON Schema (draft 2020-12), derived once from the edge types, and
-//! everything that reads it: the range checks of [`check_ranges`], the key reference
+//! everything that reads it: the range and choice checks of [`check_values`], the key reference
 //! `aocs schema` prints ([`reference()`]), the key look-up of the Python overrides
 //! ([`lookup`]) and `schema/scenario.schema.json` ([`json_text`], `aocs schema --json`).
 //!
@@ -77,14 +77,30 @@ pub fn half_open(lo: f64, hi: f64) -> impl FnMut(&mut Schema) {
     }
 }
 
+/// Choices transform: the string key (each element of an array key) is one of `names`,
+/// the names its value is checked against ([`check_values`]).
+pub fn one_of(names: impl IntoIterator<Item = &'static str>) -> impl FnMut(&mut Schema) {
+    let names: Vec<Value> = names.into_iter().map(Value::from).collect();
+    move |schema| {
+        on_leaves(schema, &["string"], &mut |o| {
+            o.insert("enum".into(), Value::Array(names.clone()));
+        });
+    }
+}
+
 /// Applies `f` to the number schema of a key: the key's own, or its elements' (arrays
 /// of arrays included).
 fn on_numbers(schema: &mut Schema, f: &mut dyn FnMut(&mut Map<String, Value>)) {
+    on_leaves(schema, &["number", "integer"], f);
+}
+
+/// Applies `f` to the schema of a key, or of its elements, whose type is one of `types`.
+fn on_leaves(schema: &mut Schema, types: &[&str], f: &mut dyn FnMut(&mut Map<String, Value>)) {
     let Some(o) = schema.as_object_mut() else { return };
-    if has_type(o, "number") || has_type(o, "integer") {
+    if types.iter().any(|t| has_type(o, t)) {
         f(o);
     } else if let Some(items) = o.get_mut("items").and_then(|i| <&mut Schema>::try_from(i).ok()) {
-        on_numbers(items, f);
+        on_leaves(items, types, f);
     }
 }
 
@@ -237,13 +253,25 @@ impl Bounds {
 }
 
 /// Checks every number of the document against its key's bounds in the schema (each
-/// element of an array, each number of a spread). Run after the edge types accepted the
-/// document, so its shape matches the schema.
+/// element of an array, each number of a spread), and every string against its key's
+/// choices. Run after the edge types accepted the document, so its shape matches the
+/// schema.
 ///
 /// # Errors
-/// The first value out of range, located at its key: `key must be > 0, got -0.1`.
-pub fn check_ranges(file: &str, index: &SpanIndex<'_>, doc: &toml::Table) -> Result<(), ScenarioError> {
+/// The first value out of range, located at its key: `key must be > 0, got -0.1`,
+/// `key must be one of "a", "b", got "c"`.
+pub fn check_values(file: &str, index: &SpanIndex<'_>, doc: &toml::Table) -> Result<(), ScenarioError> {
     walk_table(doc, json_schema(), &KeyPath::root(), &mut |path, schema, leaf| match leaf {
+        Leaf::Text(value) => {
+            let names = choices(schema);
+            if names.is_empty() || names.iter().any(|n| n == value) {
+                Ok(())
+            } else {
+                let listed: Vec<String> = names.iter().map(|n| format!("\"{n}\"")).collect();
+                let message = format!("must be one of {}, got \"{value}\"", listed.join(", "));
+                Err(ScenarioError::at(file, index, path, message))
+            }
+        }
         Leaf::Number(value) => {
             let bounds = Bounds::of(schema);
             if bounds.accepts(value) {
@@ -259,10 +287,11 @@ pub fn check_ranges(file: &str, index: &SpanIndex<'_>, doc: &toml::Table) -> Res
     })
 }
 
-/// What the walk meets: a number, or an array with its length.
+/// What the walk meets: a number, a string, or an array with its length.
 #[derive(Debug, Clone, Copy)]
-enum Leaf {
+enum Leaf<'a> {
     Number(f64),
+    Text(&'a str),
     Array(usize),
 }
 
@@ -278,7 +307,7 @@ fn length_problem(schema: &Value, len: usize) -> Option<String> {
     }
 }
 
-type Visit<'a> = dyn FnMut(&KeyPath, &Value, Leaf) -> Result<(), ScenarioError> + 'a;
+type Visit<'a> = dyn FnMut(&KeyPath, &Value, Leaf<'_>) -> Result<(), ScenarioError> + 'a;
 
 fn walk_table(table: &toml::Table, schema: &Value, path: &KeyPath, visit: &mut Visit<'_>) -> Result<(), ScenarioError> {
     let properties = resolve(schema).get("properties");
@@ -301,6 +330,7 @@ fn walk_value(value: &toml::Value, schema: &Value, path: &KeyPath, visit: &mut V
                 None => Ok(()),
             }
         }
+        toml::Value::String(text) => visit(path, schema, Leaf::Text(text)),
         toml::Value::Table(t) => walk_table(t, schema, path, visit),
         _ => Ok(()),
     }
@@ -355,7 +385,7 @@ pub struct Key {
     pub default: Presence,
     /// Accepted range of its numbers (`> 0`, `in [0, 1)`, ...); `-` when it has none.
     pub range: String,
-    /// The choices of an enumerated key, empty otherwise.
+    /// The choices of an enumerated key (or of its elements), empty otherwise.
     pub choices: Vec<String>,
     /// What it means.
     pub doc: String,
@@ -418,7 +448,7 @@ fn collect(object: &'static Value, prefix: &str, out: &mut Vec<Key>) {
             unit: schema.get("x-unit").and_then(Value::as_str).map(str::to_owned),
             default,
             range: range(schema),
-            choices: choices(schema),
+            choices: key_choices(schema),
             doc: doc.and_then(Value::as_str).unwrap_or_default().to_owned(),
             schema,
             path: path.clone(),
@@ -443,6 +473,15 @@ pub fn choices(schema: &Value) -> Vec<String> {
         .map(|alts| alts.iter().map(|a| resolve(a).get("const").and_then(Value::as_str).map(str::to_owned)).collect())
         .unwrap_or(None);
     consts.unwrap_or_default()
+}
+
+/// The choices of an enumerated key, or of its elements (a list of names).
+fn key_choices(schema: &Value) -> Vec<String> {
+    let own = choices(schema);
+    if !own.is_empty() {
+        return own;
+    }
+    resolve(schema).get("items").map(choices).unwrap_or_default()
 }
 
 /// The TOML type of a key, as the reference writes it.
