@@ -300,7 +300,10 @@ pub fn execute_on(spec: &RunSpec, h: &mut Harness, options: &RunOptions, dir: &P
     if let Some(start) = options.timing_start {
         crate::timing::report(start.elapsed(), h.step_index(), h.rates().dt);
     }
-    let summary = summary::build(&id, &record, criteria, &exit);
+    let mut summary = summary::build(&id, &record, criteria, &exit);
+    if !spec.notes.is_empty() {
+        summary.insert("notes".into(), serde_json::json!(spec.notes));
+    }
     let summary_path = dir.join(SUMMARY_FILE);
     let written = if options.fail_summary_write {
         Err(std::io::Error::other("summary write failed (test hook)"))

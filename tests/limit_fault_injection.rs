@@ -45,7 +45,7 @@ fn period(s: &Scenario) -> f64 {
 fn bad_point_at(limits: (Option<f64>, Option<f64>)) -> Scenario {
     let mut s = closed_loop_support::shipped("leo_rw_slew");
     s.edge.fsw.initial_mode = "fine_pointing".to_owned();
-    s.edge.spacecraft.initial_attitude_q = fsw_config(&s.edge).unwrap().initial_target.q;
+    s.edge.spacecraft.initial_attitude_q = Some(fsw_config(&s.edge).unwrap().initial_target.q);
     s.edge.spacecraft.initial_rate_deg_s = [0.0; 3];
     let [roll, pitch, yaw] = s.edge.fsw.initial_target_euler_deg;
     s.edge.timeline = vec![TimelineEntry {

@@ -28,7 +28,6 @@ pub fn check(s: &ScenarioFile) -> Result<(), Failure> {
     check_capacity(s)?;
     check_modes(s)?;
     check_inertia(s)?;
-    check_attitude(s)?;
     check_directions(s)?;
     check_wheels(s)?;
     check_gyro(s)?;
@@ -142,15 +141,6 @@ fn check_inertia(s: &ScenarioFile) -> Result<(), Failure> {
     let tol = 1e-9 * scale;
     if a + b < c - tol || a + c < b - tol || b + c < a - tol {
         return Err((key, format!("violates the triangle inequality of principal moments ({a}, {b}, {c})")));
-    }
-    Ok(())
-}
-
-fn check_attitude(s: &ScenarioFile) -> Result<(), Failure> {
-    let q = s.spacecraft.initial_attitude_q;
-    let norm = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-    if (norm - 1.0).abs() > 1e-6 {
-        return Err((path("spacecraft.initial_attitude_q"), format!("must have unit norm, got norm {norm}")));
     }
     Ok(())
 }

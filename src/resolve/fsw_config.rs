@@ -165,7 +165,8 @@ fn profile(path: &KeyPath, r: &edge_fsw::ModeRules) -> Result<ModeProfile, Failu
     Ok(ModeProfile { law, source, actuation, thrusters })
 }
 
-fn euler_sequence(s: edge_fsw::Sequence) -> EulerSequence {
+/// The flight software's rotation sequence of a scenario's sequence name.
+pub fn euler_sequence(s: edge_fsw::Sequence) -> EulerSequence {
     use edge_fsw::Sequence as S;
     match s {
         S::S123 => EulerSequence::S123,

@@ -2,7 +2,7 @@
 //! into one checked [`Resolved`] value, everything a run needs.
 //!
 //! Every cross-check happens here, once: the consistency of the set-up as a whole
-//! ([`consistency`]), the dispersions ([`truth`]), the flight software's configuration
+//! ([`consistency`]), the initial attitude ([`attitude`]), the dispersions ([`truth`]), the flight software's configuration
 //! ([`fsw_config`], constructed once by `Fsw::try_new`), the plant of the spacecraft as
 //! built ([`plant`], with its `fixed` dispersions applied), the timeline and faults
 //! ([`timeline`]) and the pass criteria ([`criteria`]). `aocs check` is
@@ -10,6 +10,7 @@
 //! before its first step, so a file that passes `check` never fails `run` on its
 //! content. Every error names `file:line:col` and the dotted key.
 
+pub mod attitude;
 pub mod consistency;
 pub mod criteria;
 pub mod fsw_config;
@@ -108,6 +109,9 @@ pub struct RunSpec {
     pub duration: f64,
     /// The pass criteria of the variant.
     pub criteria: Criteria,
+    /// What was changed on the way in, for the summary's `notes` (a quaternion
+    /// normalised); empty for most scenarios.
+    pub notes: Vec<String>,
 }
 
 /// Everything one run needs, checked: the single value the closed loop, Monte Carlo,
@@ -150,6 +154,7 @@ pub fn resolve(scenario: &Scenario, overrides: &Overrides) -> Result<Resolved, S
     };
     let edge = &scenario.edge;
     consistency::check(edge).map_err(at)?;
+    let notes = attitude::check(edge).map_err(at)?;
     truth::check(edge).map_err(at)?;
     let variant = variant(edge, overrides).map_err(|message| ScenarioError::file(&scenario.file, message))?;
     if variant.duration > MAX_DURATION_S {
@@ -192,6 +197,7 @@ pub fn resolve(scenario: &Scenario, overrides: &Overrides) -> Result<Resolved, S
             ci: overrides.ci,
             duration: variant.duration,
             criteria: variant.criteria,
+            notes,
         },
         rates,
         fsw,

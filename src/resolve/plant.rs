@@ -12,7 +12,7 @@
 use aocs_plant::PlantConfig;
 use aocs_plant::actuators::WheelDriveConfig;
 use aocs_plant::dynamics::TankConfig;
-use aocs_plant::dynamics::{RigidBodyConfig, WheelConfig, from_scalar_last};
+use aocs_plant::dynamics::{RigidBodyConfig, WheelConfig};
 use aocs_plant::eclipse::ShadowModel;
 use aocs_plant::environment::EngineConfig;
 use aocs_plant::environment::{ExponentialAtmosphere, Surface, TiltedDipoleConfig};
@@ -68,7 +68,7 @@ fn body(s: &Spacecraft) -> RigidBodyConfig {
                 max_motor_torque: Some(w.max_torque_nm),
             })
             .collect(),
-        initial_attitude: from_scalar_last(s.initial_attitude_q),
+        initial_attitude: super::attitude::initial_attitude(s),
         initial_rate: v3(s.initial_rate_deg_s.map(deg)),
         ..RigidBodyConfig::default()
     }

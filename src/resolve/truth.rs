@@ -2,9 +2,10 @@
 //! truth-side values (in the file's units), for the plant and the bus. The flight
 //! software is configured from the nominal scenario, so it does not know them.
 
-use aocs_plant::dynamics::{from_scalar_last, to_scalar_last};
+use aocs_plant::dynamics::to_scalar_last;
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 
+use super::attitude::initial_attitude;
 use super::consistency::Failure;
 use super::units::deg;
 use crate::scenario::KeyPath;
@@ -115,7 +116,8 @@ fn apply(e: &mut ScenarioFile, q: Quantity, v: &[f64]) {
         Quantity::SensorNoiseScale => scale_noise(&mut sc.sensors, factor(v)),
         Quantity::InitialAttitude => {
             let turn = UnitQuaternion::from_scaled_axis(v3(v).map(deg));
-            sc.initial_attitude_q = to_scalar_last(&(from_scalar_last(sc.initial_attitude_q) * turn));
+            sc.initial_attitude_q = Some(to_scalar_last(&(initial_attitude(sc) * turn)));
+            sc.initial_attitude_euler_deg = None;
         }
         Quantity::InitialRate => add3(&mut sc.initial_rate_deg_s, v, 1.0),
         Quantity::ResidualDipoleScale => {
@@ -176,7 +178,7 @@ mod tests {
             let angle = Vector3::from(a.axis).angle(&Vector3::from(b.axis)).to_degrees();
             assert!(angle > 0.0 && angle <= 0.5 * 3f64.sqrt() + 1e-9, "{angle}");
         }
-        let turn = from_scalar_last(n.initial_attitude_q).angle_to(&from_scalar_last(x.initial_attitude_q));
+        let turn = initial_attitude(n).angle_to(&initial_attitude(x));
         assert!((turn.to_degrees() - 2.0).abs() < 1e-9, "{}", turn.to_degrees());
         assert!((x.sensors.star_tracker.as_ref().unwrap().noise_arcsec - 2.5).abs() < 1e-12);
         // The flight software's inputs are untouched.

@@ -60,6 +60,12 @@ pub fn nanotesla(v: f64) -> f64 {
 
 /// The quaternion (body from inertial) of roll, pitch, yaw \[rad\] in the 3-2-1 sequence.
 pub fn quaternion_321(euler: [f64; 3]) -> Quaternion {
+    quaternion_euler(euler, EulerSequence::S321)
+}
+
+/// The quaternion (body from reference) of the angles about X, Y, Z (roll, pitch, yaw)
+/// \[rad\] applied in `sequence` (Sidi §A.3).
+pub fn quaternion_euler(euler: [f64; 3], sequence: EulerSequence) -> Quaternion {
     let [roll, pitch, yaw] = euler;
-    EulerAngles { roll, pitch, yaw }.dcm(EulerSequence::S321).to_quaternion()
+    EulerAngles { roll, pitch, yaw }.dcm(sequence).to_quaternion()
 }

@@ -17,6 +17,7 @@
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use super::edge_fsw::Sequence;
 use super::names;
 use super::schema::{closed, ge, gt, half_open, le};
 
@@ -168,10 +169,21 @@ pub struct Spacecraft {
     /// definite [kg·m²].
     #[schemars(extend("x-unit" = "kg·m²"))]
     pub inertia_kg_m2: [[f64; 3]; 3],
-    /// Initial attitude quaternion, body from reference, scalar last; unit norm [-].
-    #[serde(default = "default_q")]
-    #[schemars(extend("x-unit" = "-"), transform = closed(-1.0, 1.0))]
-    pub initial_attitude_q: [f64; 4],
+    /// Initial attitude quaternion, body from reference, scalar last; a norm within
+    /// 1e-3 of 1 is normalised, with a note in the summary when it is off by more than
+    /// 1e-6 (absent: the identity, or `initial_attitude_euler_deg`) [-].
+    #[serde(default)]
+    #[schemars(extend("x-unit" = "-"))]
+    pub initial_attitude_q: Option<[f64; 4]>,
+    /// Initial attitude, body from reference, as the angles about X, Y and Z (roll,
+    /// pitch, yaw) of `initial_attitude_euler_sequence`; instead of
+    /// `initial_attitude_q` \[deg\].
+    #[serde(default)]
+    #[schemars(extend("x-unit" = "deg"), transform = closed(-180.0, 180.0))]
+    pub initial_attitude_euler_deg: Option<[f64; 3]>,
+    /// Rotation sequence of `initial_attitude_euler_deg`, axes in the order applied.
+    #[serde(default = "default_euler_sequence")]
+    pub initial_attitude_euler_sequence: Sequence,
     /// Initial body rate relative to inertial, body axes [deg/s].
     #[serde(default)]
     #[schemars(extend("x-unit" = "deg/s"))]
@@ -218,8 +230,8 @@ pub struct Spacecraft {
     pub tanks: Vec<super::edge_structure::Tank>,
 }
 
-fn default_q() -> [f64; 4] {
-    [0.0, 0.0, 0.0, 1.0]
+fn default_euler_sequence() -> Sequence {
+    Sequence::S321
 }
 
 /// `[[spacecraft.wheels]]`.
