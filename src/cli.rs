@@ -1,4 +1,4 @@
-//! The `aocs` command line: `run`, `mc`, `check`, `list`, `schema`.
+//! The `aocs` command line: `run`, `mc`, `check`, `list`, `schema`, `completions`, `man`.
 // The doc comments of the argument types are the `--help` text, where `[ci]` and
 // `[dispersions]` name the scenario's tables and `<name>` a placeholder, not links or
 // HTML.
@@ -6,7 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory as _, Parser, Subcommand};
 
 use crate::console::OutError;
 use crate::interrupt::Interrupt;
@@ -14,7 +14,8 @@ use crate::resolve::{self, Overrides};
 use crate::run::{self, Exit, RunOptions};
 use crate::scenario::{self, Scenario, ScenarioError};
 
-/// Attitude and orbit control scenarios: run, check and list them.
+/// Attitude and orbit control scenarios: run, check and list them, and describe their
+/// keys.
 #[derive(Debug, Parser)]
 #[command(name = "aocs", version, about, long_about = None)]
 pub struct Cli {
@@ -50,12 +51,30 @@ pub enum Command {
         #[arg(long, default_value = "configs")]
         dir: PathBuf,
     },
-    /// Print the reference of every scenario key (type, unit, default, range, meaning).
+    /// Print the reference of every scenario key (type, unit, default, range, choices,
+    /// meaning), or of one key.
     Schema {
+        /// One key, by its dotted path: `fsw.pointing.damping`, `faults[].kind` (an
+        /// unknown key is exit 2, with the closest known ones).
+        key: Option<String>,
         /// Print the scenario's JSON Schema (draft 2020-12) instead: the contents of
         /// schema/scenario.schema.json, for editors and validators.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "key")]
         json: bool,
+    },
+    /// Print the shell completion script of `aocs` on standard output, e.g.
+    /// `aocs completions bash > /etc/bash_completion.d/aocs`.
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// Print the man page of `aocs` (roff, from the same definitions as `--help`), e.g.
+    /// `aocs man > aocs.1`.
+    Man {
+        /// Write the pages of `aocs` and of each subcommand (aocs.1, aocs-run.1, ...)
+        /// into DIR instead.
+        #[arg(long, value_name = "DIR")]
+        dir: Option<PathBuf>,
     },
 }
 
@@ -165,11 +184,46 @@ pub fn main(cli: Cli) -> Exit {
         Command::Mc(args) => mc_command(&args),
         Command::Check { scenarios } => check(&scenarios),
         Command::List { dir } => list(&dir),
-        Command::Schema { json } => {
-            let text = if json { scenario::schema::json_text() } else { scenario::schema::reference() };
-            written(crate::console::out(format_args!("{text}")), Exit::Pass)
+        Command::Schema { key, json } => schema(key.as_deref(), json),
+        Command::Completions { shell } => {
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut Cli::command(), "aocs", &mut script);
+            written(crate::console::out(format_args!("{}", String::from_utf8_lossy(&script))), Exit::Pass)
+        }
+        Command::Man { dir } => man(dir.as_deref()),
+    }
+}
+
+/// `aocs man [--dir DIR]`.
+fn man(dir: Option<&Path>) -> Exit {
+    let mut page = Vec::new();
+    let made = match dir {
+        Some(dir) => clap_mangen::generate_to(Cli::command(), dir).map_err(|e| format!("{}: {e}", dir.display())),
+        None => clap_mangen::Man::new(Cli::command()).render(&mut page).map_err(|e| e.to_string()),
+    };
+    match made {
+        Ok(()) => written(crate::console::out(format_args!("{}", String::from_utf8_lossy(&page))), Exit::Pass),
+        Err(e) => {
+            crate::err!("aocs: man page: {e}");
+            Exit::Runtime
         }
     }
+}
+
+/// `aocs schema [KEY] [--json]`.
+fn schema(key: Option<&str>, json: bool) -> Exit {
+    let text = match key {
+        _ if json => scenario::schema::json_text(),
+        None => scenario::schema::reference(),
+        Some(key) => match scenario::schema::describe(key) {
+            Ok(text) => text,
+            Err(message) => {
+                crate::err!("aocs: {message}");
+                return Exit::BadInput;
+            }
+        },
+    };
+    written(crate::console::out(format_args!("{text}")), Exit::Pass)
 }
 
 /// `exit`, unless writing standard output failed: a closed pipe ends quietly with 0,

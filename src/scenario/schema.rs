@@ -1,7 +1,8 @@
 //! The scenario's JSON Schema (draft 2020-12), derived once from the edge types, and
-//! everything that reads it: the range and choice checks of [`check_values`], the key reference
-//! `aocs schema` prints ([`reference()`]), the key look-up of the Python overrides
-//! ([`lookup`]) and `schema/scenario.schema.json` ([`json_text`], `aocs schema --json`).
+//! everything that reads it: the range and choice checks of [`check_values`], the key
+//! reference `aocs schema` prints ([`reference()`]; one key: [`describe`]), the key
+//! look-up of the Python overrides ([`lookup`]) and `schema/scenario.schema.json`
+//! ([`json_text`], `aocs schema --json`).
 //!
 //! A key is described once, on its edge type ([`super::edge`]): its doc comment is the
 //! description, its serde default the default, `#[schemars(extend("x-unit" = ...))]` the
@@ -609,6 +610,74 @@ fn meaning(k: &Key) -> String {
     }
 }
 
+/// The default column of a key: `required`, `absent` or the TOML value.
+fn default_text(default: &Presence) -> String {
+    match default {
+        Presence::Required => "required".to_owned(),
+        Presence::Absent => "absent".to_owned(),
+        Presence::Value(v) => format!("`{v}`"),
+    }
+}
+
+/// A dotted key as the reference names it: element indices (`[0]`) and the `[]` of
+/// arrays of tables dropped, so `faults[0].kind`, `faults[].kind` and `faults.kind` are
+/// one key.
+fn bare(path: &str) -> String {
+    let mut out = String::with_capacity(path.len());
+    let mut in_index = false;
+    for c in path.chars() {
+        match c {
+            '[' => in_index = true,
+            ']' => in_index = false,
+            c if !in_index => out.push(c),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The reference of one key (`aocs schema KEY`): its dotted path as the reference writes
+/// it, then its type, unit, default, range, choices and meaning, one per line.
+///
+/// # Errors
+/// An unknown key, with the closest known ones.
+pub fn describe(key: &str) -> Result<String, String> {
+    let wanted = bare(key.trim());
+    let Some(k) = keys().iter().find(|k| bare(&k.path) == wanted) else {
+        return Err(unknown_key(key, &wanted));
+    };
+    let mut out = format!("{}\n", k.path);
+    let mut line = |name: &str, value: &str| {
+        let _ = writeln!(out, "  {name:<8} {value}");
+    };
+    line("type:", &k.kind);
+    line("unit:", k.unit.as_deref().unwrap_or("-"));
+    line("default:", &default_text(&k.default));
+    line("range:", &k.range);
+    if !k.choices.is_empty() {
+        line("choices:", &k.choices.join(", "));
+    }
+    line("meaning:", &meaning(k));
+    Ok(out)
+}
+
+/// The error of an unknown key: the known keys within a few edits of it, or ending in
+/// its last name.
+fn unknown_key(key: &str, wanted: &str) -> String {
+    let last = wanted.rsplit('.').next().unwrap_or(wanted);
+    let mut close: Vec<(usize, &str)> = keys()
+        .iter()
+        .map(|k| (strsim::levenshtein(&bare(&k.path), wanted), k.path.as_str()))
+        .filter(|(d, p)| *d <= 3.max(wanted.len() / 4) || bare(p).rsplit('.').next() == Some(last))
+        .collect();
+    close.sort_unstable();
+    let close: Vec<&str> = close.iter().take(5).map(|(_, p)| *p).collect();
+    match close.as_slice() {
+        [] => format!("{key} is not a scenario key (`aocs schema` lists them)"),
+        _ => format!("{key} is not a scenario key; did you mean {}?", close.join(", ")),
+    }
+}
+
 /// The reference of every key, as `aocs schema` prints it.
 pub fn reference() -> String {
     let mut out = format!(
@@ -619,11 +688,7 @@ pub fn reference() -> String {
         super::SCHEMA_VERSION
     );
     for k in keys() {
-        let default = match &k.default {
-            Presence::Required => "required".to_owned(),
-            Presence::Absent => "absent".to_owned(),
-            Presence::Value(v) => format!("`{v}`"),
-        };
+        let default = default_text(&k.default);
         let _ = writeln!(
             out,
             "| `{}` | {} | {} | {} | {} | {} |",
