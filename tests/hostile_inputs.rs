@@ -5,7 +5,7 @@
 //! (planted symbolic links) check that the link's target is untouched.
 
 mod runner_support;
-use runner_support::three_wheels;
+use runner_support::{small_spacecraft, three_wheels};
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
@@ -20,10 +20,9 @@ duration_s = 2.0
 dt_s = 0.1
 fsw_rate_hz = 10.0
 log_rate_hz = 1.0
-[spacecraft]
-mass_kg = 100.0
-inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 12.0, 0.0], [0.0, 0.0, 8.0]]
-initial_attitude_q = [0.0, 0.0, 0.0, 1.0]
+"#,
+    small_spacecraft!(),
+    r#"initial_attitude_q = [0.0, 0.0, 0.0, 1.0]
 initial_rate_deg_s = [0.1, 0.0, 0.0]
 "#,
     three_wheels!(),

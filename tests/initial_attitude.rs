@@ -4,7 +4,7 @@
 //! within 1e-3 of 1 (a note in the summary) and rejected beyond, with its norm.
 
 mod runner_support;
-use runner_support::three_wheels;
+use runner_support::{small_spacecraft, three_wheels};
 
 use aocs::interrupt::Interrupt;
 use aocs::resolve::fsw_config::fsw_config;
@@ -21,10 +21,9 @@ duration_s = 1.0
 dt_s = 0.1
 fsw_rate_hz = 2.0
 log_rate_hz = 1.0
-[spacecraft]
-mass_kg = 100.0
-inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 12.0, 0.0], [0.0, 0.0, 8.0]]
-ATTITUDE
+"#,
+    small_spacecraft!(),
+    r#"ATTITUDE
 "#,
     three_wheels!(),
     r#"[spacecraft.sensors.gyro]

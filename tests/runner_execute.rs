@@ -2,7 +2,7 @@
 //! errors, the --force rule and determinism. (The closed loop has its own tests.)
 
 mod runner_support;
-use runner_support::three_wheels;
+use runner_support::{small_spacecraft, three_wheels};
 
 use std::path::{Path, PathBuf};
 
@@ -21,10 +21,8 @@ duration_s = 100.0
 dt_s = 0.1
 fsw_rate_hz = 2.0
 log_rate_hz = 1.0
-[spacecraft]
-mass_kg = 100.0
-inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 12.0, 0.0], [0.0, 0.0, 8.0]]
 "#,
+    small_spacecraft!(),
     three_wheels!(),
     r#"[spacecraft.sensors.gyro]
 [spacecraft.sensors.star_tracker]

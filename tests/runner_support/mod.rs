@@ -64,6 +64,20 @@ pub fn read_mcap(bytes: &[u8]) -> McapContents {
     out
 }
 
+/// The small test spacecraft's `[spacecraft]` table header, mass (100 kg) and inertia
+/// (diag 10, 12, 8 kg·m²): a string literal for `concat!`, its other keys may follow.
+#[allow(unused_macros)] // each test crate uses a part of this module
+macro_rules! small_spacecraft {
+    () => {
+        r#"[spacecraft]
+mass_kg = 100.0
+inertia_kg_m2 = [[10.0, 0.0, 0.0], [0.0, 12.0, 0.0], [0.0, 0.0, 8.0]]
+"#
+    };
+}
+#[allow(unused_imports)]
+pub(crate) use small_spacecraft;
+
 /// The small test spacecraft's three orthogonal reaction wheels (0.01 kg·m², 0.05 N·m,
 /// 6000 rpm), as `[[spacecraft.wheels]]` tables: a string literal for `concat!`.
 #[allow(unused_macros)] // each test crate uses a part of this module
