@@ -10,12 +10,15 @@
 //! `#[schemars(extend("x-unit" = "s"))]` its unit (on every numeric key, `-` when
 //! dimensionless; it applies to every number under the key) and a bound transform
 //! ([`gt`], [`ge`], [`closed`], [`half_open`]) its range, applied to each element of an
-//! array. `aocs schema`, the range checks and `schema/scenario.schema.json` come from
-//! that schema.
+//! array; a string key that takes a flight-software name has a [`names`] transform,
+//! its choices. `aocs schema`, the range checks and `schema/scenario.schema.json` come
+//! from that schema.
 
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use super::edge_fsw::Sequence;
+use super::names;
 use super::schema::{closed, ge, gt, half_open, le};
 
 /// The scenario schema version this build reads.
@@ -166,10 +169,21 @@ pub struct Spacecraft {
     /// definite [kg·m²].
     #[schemars(extend("x-unit" = "kg·m²"))]
     pub inertia_kg_m2: [[f64; 3]; 3],
-    /// Initial attitude quaternion, body from reference, scalar last; unit norm [-].
-    #[serde(default = "default_q")]
-    #[schemars(extend("x-unit" = "-"), transform = closed(-1.0, 1.0))]
-    pub initial_attitude_q: [f64; 4],
+    /// Initial attitude quaternion, body from reference, scalar last; a norm within
+    /// 1e-3 of 1 is normalised, with a note in the summary when it is off by more than
+    /// 1e-6 (absent: the identity, or `initial_attitude_euler_deg`) [-].
+    #[serde(default)]
+    #[schemars(extend("x-unit" = "-"))]
+    pub initial_attitude_q: Option<[f64; 4]>,
+    /// Initial attitude, body from reference, as the angles about X, Y and Z (roll,
+    /// pitch, yaw) of `initial_attitude_euler_sequence`; instead of
+    /// `initial_attitude_q` \[deg\].
+    #[serde(default)]
+    #[schemars(extend("x-unit" = "deg"), transform = closed(-180.0, 180.0))]
+    pub initial_attitude_euler_deg: Option<[f64; 3]>,
+    /// Rotation sequence of `initial_attitude_euler_deg`, axes in the order applied.
+    #[serde(default = "default_euler_sequence")]
+    pub initial_attitude_euler_sequence: Sequence,
     /// Initial body rate relative to inertial, body axes [deg/s].
     #[serde(default)]
     #[schemars(extend("x-unit" = "deg/s"))]
@@ -216,8 +230,8 @@ pub struct Spacecraft {
     pub tanks: Vec<super::edge_structure::Tank>,
 }
 
-fn default_q() -> [f64; 4] {
-    [0.0, 0.0, 0.0, 1.0]
+fn default_euler_sequence() -> Sequence {
+    Sequence::S321
 }
 
 /// `[[spacecraft.wheels]]`.
@@ -788,6 +802,7 @@ pub struct TimelineEntry {
     pub command: CommandKind,
     /// Target mode, a flight-software mode name (`set_mode`).
     #[serde(default)]
+    #[schemars(transform = names::modes)]
     pub mode: Option<String>,
     /// Target attitude, body from inertial, as roll, pitch, yaw of the 3-2-1 sequence
     /// (`point_at`) \[deg\].
@@ -877,7 +892,7 @@ pub enum FaultKind {
     ThrusterStuckOff,
 }
 
-/// Sensors a fault can address.
+/// A sensor, by the name of its table (what a fault or a `sensor_valid` guard addresses).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum SensorKind {
@@ -901,10 +916,12 @@ pub enum SensorKind {
 pub struct Pass {
     /// Mode the run must end in (a mode name).
     #[serde(default)]
+    #[schemars(transform = names::modes)]
     pub final_mode: Option<String>,
     /// Modes the run must enter in this order, from its initial mode (others may come
     /// between).
     #[serde(default)]
+    #[schemars(transform = names::modes)]
     pub mode_sequence: Option<Vec<String>>,
     /// Largest allowed attitude error on any axis after `pointing_after_s` \[deg\].
     #[serde(default)]

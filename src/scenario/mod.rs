@@ -4,7 +4,7 @@
 //! [`load`] reads a file and returns a [`Scenario`] or one [`ScenarioError`] that names
 //! `file:line:col` and the dotted key. The steps, in order: TOML syntax (spans kept),
 //! `schema_version`, the edge types ([`edge`], unknown keys rejected), the value ranges
-//! of their JSON Schema ([`schema`]). Checks of the set-up as a whole belong to the next
+//! and choices of their JSON Schema ([`schema`]). Checks of the set-up as a whole belong to the next
 //! stage, [`crate::resolve`].
 
 pub mod edge;
@@ -14,6 +14,7 @@ pub mod edge_mission;
 pub mod edge_structure;
 pub mod error;
 pub mod log_group;
+pub mod names;
 pub mod path;
 pub mod schema;
 pub mod setting;
@@ -128,7 +129,7 @@ pub fn parse_with(file: &str, text: &str, settings: &[Setting]) -> Result<Scenar
     } else {
         typed_with_settings(file, &index, &doc)?
     };
-    schema::check_ranges(file, &index, &doc)?;
+    schema::check_values(file, &index, &doc)?;
     Ok(Scenario { file: file.to_owned(), text: text.to_owned(), edge, settings: settings.to_vec() })
 }
 
