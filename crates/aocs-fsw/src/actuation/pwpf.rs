@@ -6,7 +6,9 @@
 //! command. Between switches `In` and `y` are constant, so the filter follows its
 //! analytic solution `V(t) = V_∞ + (V(0) - V_∞) e^(-t/τ)`, `V_∞ = K e` (Eq. 9.3.4), and
 //! each switching time is the exact crossing of that solution with the threshold, however
-//! long the step: no fine time steps are needed.
+//! long the step: no fine time steps are needed. At a crossing the filter is set to the
+//! threshold it reached, so that with the input held the on- and off-phases of a step
+//! repeat bit for bit and their durations (a `log` each) are computed once.
 
 use crate::error::{ConfigError, Problem, non_negative, positive};
 
@@ -62,6 +64,42 @@ pub struct Pwpf {
     config: PwpfConfig,
     filter: f64,
     state: i8,
+    step_decay: StepDecay,
+    /// The last on-phase and off-phase crossing ratios and their durations.
+    on_phase: PhaseTime,
+    off_phase: PhaseTime,
+}
+
+/// `τ ln(ratio)` \[s\] kept for the last `ratio` of one phase of the trigger.
+#[derive(Debug, Clone, Copy)]
+struct PhaseTime {
+    ratio: f64,
+    time: f64,
+}
+
+/// The filter's decay over a whole step, kept while the step length stays the same
+/// (the flight software's fixed period): `e^(-Δt/τ)` and the crossing ratio beyond
+/// which no switch falls inside the step, so that a step without a switch needs
+/// neither `exp` nor `log`.
+#[derive(Debug, Clone, Copy)]
+struct StepDecay {
+    /// The step `Δt` \[s\] (NaN before the first step).
+    dt: f64,
+    /// `e^(-Δt/τ)`, as [`Pwpf::step`] computes it for any coast.
+    decay: f64,
+    /// `e^(Δt/τ) (1 + 10⁻⁹)`: a ratio above it has `τ ln(ratio) > Δt` however
+    /// `exp` and `log` round (their errors are about 10⁻¹⁶), so the switch is not in the
+    /// step.
+    no_switch_ratio: f64,
+}
+
+impl StepDecay {
+    const NONE: Self = Self { dt: f64::NAN, decay: f64::NAN, no_switch_ratio: f64::NAN };
+
+    fn of(dt: f64, time_constant: f64) -> Self {
+        let no_switch_ratio = libm::exp(dt / time_constant) * (1.0 + 1e-9);
+        Self { dt, decay: libm::exp(-dt / time_constant), no_switch_ratio }
+    }
 }
 
 impl Pwpf {
@@ -78,7 +116,13 @@ impl Pwpf {
         if non_negative("u_off", config.u_off)? >= config.u_on {
             return Err(ConfigError::new("u_off", Problem::Inconsistent));
         }
-        Ok(Self { config, filter: 0.0, state: 0 })
+        let phase = PhaseTime { ratio: f64::NAN, time: f64::NAN };
+        Ok(Self { config, filter: 0.0, state: 0, step_decay: StepDecay::NONE, on_phase: phase, off_phase: phase })
+    }
+
+    /// Returns the filter and the trigger to rest (`V = 0`, off), as constructed.
+    pub fn reset(&mut self) {
+        (self.filter, self.state) = (0.0, 0);
     }
 
     /// Smallest input that ever fires, `U_on/K` (Eq. 9.3.1) [input units].
@@ -100,6 +144,13 @@ impl Pwpf {
     /// Time \[s\] until the next switch for a constant input `input`, from the analytic
     /// filter solution; `None` if the trigger never switches.
     pub fn time_to_switch(&self, input: f64) -> Option<f64> {
+        self.crossing(input).map(|(ratio, _)| switch_time(ratio, self.config.time_constant))
+    }
+
+    /// The next crossing for a constant `input` (`None` if the trigger never switches):
+    /// `(V − V_∞) / (threshold − V_∞)`, the switch `τ ln(ratio)` away, and the signed
+    /// threshold.
+    fn crossing(&self, input: f64) -> Option<(f64, f64)> {
         let c = &self.config;
         let target = c.gain * (input - c.u_max * f64::from(self.state));
         let v = self.filter;
@@ -116,14 +167,23 @@ impl Pwpf {
                 off
             }
         };
-        let ratio = (v - target) / (threshold - target);
-        Some(if ratio <= 1.0 { 0.0 } else { c.time_constant * libm::log(ratio) })
+        Some(((v - target) / (threshold - target), threshold))
+    }
+
+    /// [`switch_time`] of `ratio`, kept per phase of the trigger.
+    fn phase_time(&mut self, ratio: f64) -> f64 {
+        let phase = if self.state == 0 { &mut self.off_phase } else { &mut self.on_phase };
+        if phase.ratio.to_bits() != ratio.to_bits() {
+            *phase = PhaseTime { ratio, time: switch_time(ratio, self.config.time_constant) };
+        }
+        phase.time
     }
 
     fn advance(&mut self, input: f64, dt: f64) {
         let c = &self.config;
         let target = c.gain * (input - c.u_max * f64::from(self.state));
-        self.filter = target + (self.filter - target) * libm::exp(-dt / c.time_constant);
+        let decay = if dt == self.step_decay.dt { self.step_decay.decay } else { libm::exp(-dt / c.time_constant) };
+        self.filter = target + (self.filter - target) * decay;
     }
 
     fn coast(&mut self, input: f64, dt: f64, out: &mut PwpfOutput) {
@@ -147,12 +207,22 @@ impl Pwpf {
         if !(input.is_finite() && dt.is_finite() && dt >= 0.0) {
             return PwpfOutput { state: self.state, invalid: true, ..PwpfOutput::default() };
         }
+        if dt != self.step_decay.dt {
+            self.step_decay = StepDecay::of(dt, self.config.time_constant);
+        }
         let mut out = PwpfOutput::default();
         let mut remaining = dt;
         loop {
-            match self.time_to_switch(input).filter(|t| *t <= remaining) {
-                Some(t) if out.switches < MAX_SWITCHES_PER_STEP => {
-                    self.coast(input, t, &mut out);
+            // `remaining <= dt`: a ratio past the whole step's is not inside the rest.
+            let due = self.crossing(input).filter(|(r, _)| *r <= self.step_decay.no_switch_ratio);
+            match due.map(|(r, threshold)| (self.phase_time(r), threshold)).filter(|(t, _)| *t <= remaining) {
+                Some((t, threshold)) if out.switches < MAX_SWITCHES_PER_STEP => {
+                    // V(t) = threshold (Eq. 9.3.4 at the crossing); a ratio <= 1 is a
+                    // filter already past it, held.
+                    if t > 0.0 {
+                        self.filter = threshold;
+                    }
+                    out.on_time += t * f64::from(self.state);
                     remaining -= t;
                     self.toggle();
                     out.switches += 1;
@@ -167,6 +237,12 @@ impl Pwpf {
         out.state = self.state;
         out
     }
+}
+
+/// Time \[s\] to a crossing of ratio `ratio` with the time constant `time_constant`
+/// \[s\]: `τ ln(ratio)`, zero for a filter already at or past the threshold.
+fn switch_time(ratio: f64, time_constant: f64) -> f64 {
+    if ratio <= 1.0 { 0.0 } else { time_constant * libm::log(ratio) }
 }
 
 #[cfg(test)]

@@ -8,11 +8,10 @@
 //! `q_true = q_est δq(δθ)` and the bias error. Gyro propagation uses the kinematics of
 //! Sidi Eq. 4.7.13 with the bias-corrected rate.
 
-use super::covariance::{Blocks, Mat6};
-use crate::attitude::{Quaternion, propagate, skew};
+use super::covariance::{Blocks, Mat6, ProcessNoise, Sensitivity};
+use crate::Vector3;
+use crate::attitude::{Quaternion, propagate};
 use crate::error::{ConfigError, positive};
-use crate::{Matrix3, Vector3};
-use nalgebra::SVector;
 
 /// Noise model and initial uncertainty of the filter.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,7 +47,7 @@ pub struct Mekf {
     config: MekfConfig,
     attitude: Quaternion,
     bias: Vector3,
-    covariance: Mat6,
+    covariance: Blocks,
     last_nis: f64,
 }
 
@@ -68,7 +67,7 @@ impl Mekf {
             config,
             attitude: Quaternion::IDENTITY,
             bias: Vector3::zeros(),
-            covariance: Mat6::zeros(),
+            covariance: Blocks::diagonal(0.0, 0.0),
             last_nis: 0.0,
         };
         filter.reset(Quaternion::IDENTITY, Vector3::zeros());
@@ -85,8 +84,7 @@ impl Mekf {
             self.bias = bias;
         }
         let (sa, sb) = (self.config.initial_attitude_sigma, self.config.initial_bias_sigma);
-        self.covariance =
-            Mat6::from_diagonal(&SVector::<f64, 6>::new(sa * sa, sa * sa, sa * sa, sb * sb, sb * sb, sb * sb));
+        self.covariance = Blocks::diagonal(sa * sa, sb * sb);
     }
 
     /// Estimated attitude, reference -> body.
@@ -100,19 +98,19 @@ impl Mekf {
     }
 
     /// Error covariance of (δθ \[rad\], δb [rad/s]).
-    pub const fn covariance(&self) -> &Mat6 {
-        &self.covariance
+    pub fn covariance(&self) -> Mat6 {
+        self.covariance.matrix()
     }
 
     /// 1-σ attitude uncertainty per body axis \[rad\].
     pub fn attitude_sigma(&self) -> Vector3 {
-        Vector3::new(self.covariance.m11, self.covariance.m22, self.covariance.m33).map(|v| libm::sqrt(v.max(0.0)))
+        self.covariance.p11.diagonal().map(|v| libm::sqrt(v.max(0.0)))
     }
 
     /// 1-σ of the gyro-bias estimate per axis [rad/s] (square roots of the bias block's
     /// diagonal).
     pub fn bias_sigma(&self) -> Vector3 {
-        Vector3::new(self.covariance.m44, self.covariance.m55, self.covariance.m66).map(|v| libm::sqrt(v.max(0.0)))
+        self.covariance.p22.diagonal().map(|v| libm::sqrt(v.max(0.0)))
     }
 
     /// Normalised innovation squared of the last update (dimensionless).
@@ -135,15 +133,10 @@ impl Mekf {
         let omega = self.corrected_rate(gyro);
         self.attitude = propagate(&self.attitude, &omega, dt);
         // Φ = [[I − [ω×] Δt, −Δt I], [0, I]].
-        let a = Matrix3::identity() - skew(&omega) * dt;
         let (sv, su) = (self.config.gyro_angle_random_walk, self.config.gyro_rate_random_walk);
         let (sv2, su2) = (sv * sv, su * su);
-        let q = Blocks {
-            p11: Matrix3::identity() * (sv2 * dt + su2 * dt * dt * dt / 3.0),
-            p12: Matrix3::identity() * (-su2 * dt * dt / 2.0),
-            p22: Matrix3::identity() * (su2 * dt),
-        };
-        self.covariance = Blocks::of(&self.covariance).propagate(&a, dt, &q).matrix();
+        let q = ProcessNoise { q11: sv2 * dt + su2 * dt * dt * dt / 3.0, q12: -su2 * dt * dt / 2.0, q22: su2 * dt };
+        self.covariance.propagate(&(omega * dt), dt, &q);
     }
 
     /// Update with a measured attitude quaternion (star tracker, reference -> body) of
@@ -154,7 +147,7 @@ impl Mekf {
         };
         let dq = self.attitude.error_to(&m);
         let z = 2.0 * dq.vector() / dq.scalar().max(1e-12);
-        self.update(&z, &Matrix3::identity(), sigma)
+        self.update(&z, &Sensitivity::Identity, sigma)
     }
 
     /// Update with a unit direction measured in body axes (`body`) whose reference-frame
@@ -167,19 +160,17 @@ impl Mekf {
             return Update::Invalid;
         }
         let predicted = self.attitude.ref_to_body(&r);
-        self.update(&(b - predicted), &skew(&predicted), sigma)
+        self.update(&(b - predicted), &Sensitivity::Cross(predicted), sigma)
     }
 
-    /// The Kalman update with the Joseph form of the covariance, for a measurement of
-    /// the attitude error only: `H = [h, 0]`.
-    fn update(&mut self, innovation: &Vector3, h: &Matrix3, sigma: f64) -> Update {
-        let r = sigma * sigma;
-        let blocks = Blocks::of(&self.covariance);
-        let (u1, u2) = blocks.times_h_transpose(h);
-        // A unit-vector measurement has no component along itself: keep S invertible.
-        let s = h * u1 + Matrix3::identity() * r;
-        let Some(s_inv) = s.try_inverse() else { return Update::Invalid };
-        let nis = (innovation.transpose() * s_inv * innovation).x;
+    /// The Kalman update for a measurement of the attitude error only, `H = [h, 0]`,
+    /// with `R = σ² I` (a unit-vector measurement has no component along itself: `R`
+    /// keeps `S` positive definite). The covariance takes the optimal-gain form
+    /// `P − K S Kᵀ`, equal to the Joseph form for this gain (see [`Blocks::update`]).
+    fn update(&mut self, innovation: &Vector3, h: &Sensitivity, sigma: f64) -> Update {
+        let Some(measurement) = self.covariance.measure(h, sigma * sigma) else { return Update::Invalid };
+        let whitened = measurement.whiten(innovation);
+        let nis = measurement.nis(&whitened);
         if !nis.is_finite() {
             return Update::Invalid;
         }
@@ -187,21 +178,21 @@ impl Mekf {
         if nis > self.config.innovation_gate {
             return Update::Gated;
         }
-        let (k1, k2) = (u1 * s_inv, u2 * s_inv);
-        let (dtheta, dbias) = (k1 * innovation, k2 * innovation);
+        let (dtheta, dbias) = measurement.correction(&whitened);
         let correction = Quaternion::from_parts(&(dtheta * 0.5), 1.0);
         self.attitude = (self.attitude * correction).try_normalize().unwrap_or(self.attitude).canonical();
         self.bias += dbias;
-        self.covariance = blocks.joseph(h, &k1, &k2, r).matrix();
+        self.covariance.update(&measurement);
         Update::Accepted
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::covariance::joseph;
     use super::*;
-    use crate::attitude::EulerAngles;
-    use crate::attitude::EulerSequence;
+    use crate::Matrix3;
+    use crate::attitude::{EulerAngles, EulerSequence, skew};
 
     /// SplitMix64 + Box-Muller: a self-contained Gaussian source for the test.
     struct Gauss(u64);
@@ -305,6 +296,85 @@ mod tests {
         }
         assert!((f.bias() - bias).amax() < 0.1 * DEG_PER_HOUR, "bias error {} deg/h", (f.bias() - bias) / DEG_PER_HOUR);
         assert!(f.attitude().error_to(&truth).angle() < 0.01f64.to_radians());
+    }
+
+    /// A random covariance: a random correlation (`G Gᵀ + I/2`, every block populated)
+    /// scaled by attitude and bias sigmas drawn log-uniformly over 10⁻⁵..10⁻² rad and
+    /// 10⁻⁸..10⁻⁵ rad/s.
+    fn random_covariance(rng: &mut Gauss) -> (Blocks, f64) {
+        let g = Mat6::from_fn(|_, _| rng.normal());
+        let c = g * g.transpose() + Mat6::identity() * 0.5;
+        let (sa, sb) = (libm::pow(10.0, -5.0 + 3.0 * rng.uniform()), libm::pow(10.0, -8.0 + 3.0 * rng.uniform()));
+        let d = Mat6::from_diagonal(&nalgebra::SVector::<f64, 6>::new(sa, sa, sa, sb, sb, sb));
+        let p = d * c * d;
+        let blocks = Blocks {
+            p11: p.fixed_view::<3, 3>(0, 0).into_owned(),
+            p12: p.fixed_view::<3, 3>(0, 3).into_owned(),
+            p22: p.fixed_view::<3, 3>(3, 3).into_owned(),
+        };
+        (blocks, sa)
+    }
+
+    /// `|a − b|` relative to the largest element of `b`.
+    fn relative(a: &[f64], b: &[f64]) -> f64 {
+        let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / scale
+    }
+
+    /// The block solve against the Joseph-form update with the inverse of `S` (the
+    /// filter's earlier algorithm) on 2,000 random covariances, star-tracker (`h = I`)
+    /// and direction (`h = [p×]`) measurements whose sigma is 0.1 to 10 times the prior
+    /// attitude sigma: covariance, correction and NIS agree to 10⁻¹² relative (both are
+    /// exact in exact arithmetic; their rounding differs), and the diagonal blocks are
+    /// exactly symmetric.
+    #[test]
+    fn block_solve_equals_the_joseph_form_on_random_cases() {
+        let mut rng = Gauss(3);
+        for case in 0..2000 {
+            let (p, sa) = random_covariance(&mut rng);
+            let sigma = sa * libm::pow(10.0, 2.0 * rng.uniform() - 1.0);
+            let (h, hm) = if case % 2 == 0 {
+                (Sensitivity::Identity, Matrix3::identity())
+            } else {
+                let d = rng.vec(1.0).normalize();
+                (Sensitivity::Cross(d), skew(&d))
+            };
+            let z = rng.vec(sa + sigma);
+            let mut f = Mekf::try_new(config()).unwrap();
+            f.covariance = p;
+            assert_eq!(f.update(&z, &h, sigma), Update::Accepted);
+            let (po, dtheta, dbias, nis) = joseph::update(&p, &hm, &z, sigma * sigma).unwrap();
+            let dq = Quaternion::from_parts(&(dtheta * 0.5), 1.0).try_normalize().unwrap().canonical();
+            let errors = [
+                relative(f.covariance.p11.as_slice(), po.p11.as_slice()),
+                relative(f.covariance.p12.as_slice(), po.p12.as_slice()),
+                relative(f.covariance.p22.as_slice(), po.p22.as_slice()),
+                relative(f.bias.as_slice(), dbias.as_slice()),
+                relative(f.attitude.vector().as_slice(), dq.vector().as_slice()),
+                relative(&[f.last_nis], &[nis]),
+            ];
+            assert!(errors.iter().all(|e| *e < 1e-12), "case {case}: {errors:?}");
+            let (p11, p22) = (f.covariance.p11, f.covariance.p22);
+            assert!(p11 == p11.transpose() && p22 == p22.transpose());
+        }
+    }
+
+    /// The first star-tracker fix against a 1 rad prior (a variance ratio of 2·10⁹ for
+    /// 5 arcsec): the attitude variance is `r P / (P + r)` per axis to the subtraction's
+    /// rounding, 10⁻¹⁶ of `P`, that is 2·10⁻⁷ of the result, and the covariance stays
+    /// positive definite.
+    #[test]
+    fn an_arcsecond_fix_on_a_radian_prior_stays_positive_definite() {
+        let mut f = Mekf::try_new(MekfConfig { initial_attitude_sigma: 1.0, ..config() }).unwrap();
+        let sigma = 5.0 * ARCSEC;
+        let fix = Quaternion::from_axis_angle(&Vector3::new(1.0, -2.0, 0.5), 0.3);
+        assert_eq!(f.update_quaternion(&fix, sigma), Update::Accepted);
+        let r = sigma * sigma;
+        let expected = r / (1.0 + r);
+        for v in f.covariance.p11.diagonal().iter() {
+            assert!((v - expected).abs() < 1e-6 * expected, "{v} against {expected}");
+        }
+        assert!(f.covariance().cholesky().is_some());
     }
 
     #[test]

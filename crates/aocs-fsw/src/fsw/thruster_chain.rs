@@ -39,10 +39,9 @@ pub enum Modulation {
     Bias,
 }
 
-/// Three single-axis modulators and their fresh state (restored on each mode entry).
+/// Three single-axis modulators (reset to rest on each mode entry).
 #[derive(Debug, Clone)]
 struct AxisModulators {
-    fresh: [Pwpf; 3],
     active: [Pwpf; 3],
     u_max: [f64; 3],
 }
@@ -50,8 +49,8 @@ struct AxisModulators {
 impl AxisModulators {
     fn try_new(configs: &[PwpfConfig; 3]) -> Result<Self, ConfigError> {
         let [x, y, z] = configs;
-        let fresh = [Pwpf::try_new(*x)?, Pwpf::try_new(*y)?, Pwpf::try_new(*z)?];
-        Ok(Self { active: fresh.clone(), fresh, u_max: [x.u_max, y.u_max, z.u_max] })
+        let active = [Pwpf::try_new(*x)?, Pwpf::try_new(*y)?, Pwpf::try_new(*z)?];
+        Ok(Self { active, u_max: [x.u_max, y.u_max, z.u_max] })
     }
 
     /// The mean axis torques [N·m] of the pulses the modulators fire over `dt` [s] for
@@ -170,7 +169,7 @@ impl ThrusterChain {
     /// Restores every modulator to rest (mode entry).
     pub fn reset(&mut self) {
         for m in [&mut self.attitude, &mut self.bias].into_iter().flatten() {
-            m.active = m.fresh.clone();
+            m.active.iter_mut().for_each(Pwpf::reset);
         }
     }
 

@@ -127,3 +127,27 @@ fn parameters_and_inputs_are_checked() {
     assert!(m.step(1.0, -0.1).invalid);
     assert_eq!(m.state(), (0.0, 0));
 }
+
+/// The decay kept for the fixed step and the phase durations kept between switches
+/// change no bit (against a modulator that recomputes them every step), and the
+/// crossing-ratio bound that spares the `log` skips exactly the steps whose next switch
+/// (`time_to_switch`, with its `log`) lies beyond the step: inputs swept through the
+/// dead zone, the firing range and saturation, both signs, at 0.1 s steps.
+#[test]
+fn the_kept_decay_and_phase_times_change_no_output() {
+    let (mut kept, mut fresh) = (example_9_3_1(), example_9_3_1());
+    let dt = 0.1;
+    let mut switched = 0;
+    for k in 0..20_000 {
+        let input = 12.0 * libm::sin(k as f64 * 0.0137) * libm::cos(k as f64 * 0.0011);
+        let first = kept.time_to_switch(input);
+        fresh.step_decay = StepDecay::NONE;
+        (fresh.on_phase.ratio, fresh.off_phase.ratio) = (f64::NAN, f64::NAN);
+        let out = kept.step(input, dt);
+        assert_eq!(out, fresh.step(input, dt), "step {k}");
+        assert_eq!(kept.filter.to_bits(), fresh.filter.to_bits(), "step {k}");
+        assert_eq!(out.switches > 0, first.is_some_and(|t| t <= dt), "step {k}: {first:?}");
+        switched += usize::from(out.switches > 0);
+    }
+    assert!(switched > 1000, "{switched} steps switched");
+}
