@@ -32,7 +32,7 @@ pub enum Command {
     /// error, 130 interrupted.
     Run(RunArgs),
     /// Run a Monte Carlo campaign over the scenario's `[dispersions]` and noise seeds;
-    /// writes runs.csv, stats.csv and campaign.json (or, with --replay K, run K's
+    /// writes runs.csv, stats.csv, campaign.json and report.html (or, with --replay K, run K's
     /// resolved.toml, run.mcap and summary.json).
     ///
     /// Exit codes: 0 every run passed, 1 some run failed its criteria, 2 bad input,

@@ -20,10 +20,12 @@ pub const RUNS_FILE: &str = "runs.csv";
 pub const STATS_FILE: &str = "stats.csv";
 /// The pass rates of a campaign.
 pub const CAMPAIGN_FILE: &str = "campaign.json";
+/// The report of a campaign: pass rates, worst runs, histograms and sensitivity.
+pub const REPORT_FILE: &str = "report.html";
 
 /// Every file the runner writes into an output directory: runs, plots, campaigns.
 pub fn runner_files() -> Vec<&'static str> {
-    let mut names = vec![MCAP_FILE, SUMMARY_FILE, RESOLVED_FILE, RUNS_FILE, STATS_FILE, CAMPAIGN_FILE];
+    let mut names = vec![MCAP_FILE, SUMMARY_FILE, RESOLVED_FILE, RUNS_FILE, STATS_FILE, CAMPAIGN_FILE, REPORT_FILE];
     names.extend(crate::report::plots::files());
     names
 }

@@ -134,7 +134,12 @@ fn replay_reproduces_rows_and_statistics_agree_with_them() {
         assert!(std::fs::metadata(dir.join("run.mcap")).unwrap().len() > 0);
         let summary: serde_json::Map<String, Value> =
             serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
-        assert_eq!(line(&c.header, k, &summary), c.lines[k], "replay of run {k}");
+        // The row is the summary's keys after the values the run drew (`drawn.*`).
+        let row = split(&c.lines[k]);
+        let summary_cells = split(&line(&c.header, k, &summary));
+        for ((name, got), want) in c.header.iter().zip(&summary_cells).zip(&row) {
+            assert!(name.starts_with("drawn.") || got == want, "replay of run {k}: {name} {got} vs {want}");
+        }
         let rerun = tmp.join(format!("rerun-{k}"));
         let resolved = dir.join("resolved.toml");
         let (code, err) = aocs(&["run", resolved.to_str().unwrap(), "--ci", "-q", "-o", rerun.to_str().unwrap()]);

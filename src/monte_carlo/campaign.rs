@@ -15,12 +15,13 @@ use std::sync::Mutex;
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
-use super::draw::{draw, run_seed};
+use super::draw::{draw, drawn_columns, drawn_values, run_seed};
 use super::progress::CampaignProgress;
 use super::table::{self, Row, Table};
+use super::{margins, report};
 use crate::closed_loop::Harness;
 use crate::interrupt::Interrupt;
-use crate::output::{self, CAMPAIGN_FILE, RESOLVED_FILE, RUNS_FILE, STATS_FILE};
+use crate::output::{self, CAMPAIGN_FILE, REPORT_FILE, RESOLVED_FILE, RUNS_FILE, STATS_FILE};
 use crate::progress::Progress;
 use crate::report::record::Record;
 use crate::report::summary::{self, ExitReason, RunId};
@@ -63,6 +64,18 @@ impl McOptions {
         self.seed.unwrap_or(scenario.edge.sim.seed)
     }
 
+    /// The command that replays run `k` of the campaign over `s` into `dir/run-<k>`:
+    /// its scenario file, seed, variant and duration, the arguments shell-quoted.
+    pub fn replay_command(&self, s: &Scenario, k: usize, dir: &Path) -> String {
+        let mut args = vec!["aocs".to_owned(), "mc".to_owned(), s.file.clone(), "--seed".to_owned()];
+        args.push(self.seed(s).to_string());
+        args.extend(self.ci.then(|| "--ci".to_owned()));
+        args.extend(self.duration.into_iter().flat_map(|d| ["--duration".to_owned(), d.to_string()]));
+        args.extend(["--replay".to_owned(), k.to_string(), "-o".to_owned()]);
+        args.push(dir.join(format!("run-{k}")).display().to_string());
+        args.iter().map(|a| shell_quote(a)).collect::<Vec<_>>().join(" ")
+    }
+
     /// The output directory.
     pub fn dir(&self, scenario: &Scenario) -> PathBuf {
         let base = PathBuf::from("out").join(format!("{}-mc-{}", scenario.edge.name, self.seed(scenario)));
@@ -72,6 +85,13 @@ impl McOptions {
             (None, None) => base,
         }
     }
+}
+
+/// `a` as one POSIX shell word: itself when made of safe characters, else in single
+/// quotes.
+fn shell_quote(a: &str) -> String {
+    let safe = |c: char| c.is_ascii_alphanumeric() || "-_./=:,+@%".contains(c);
+    if !a.is_empty() && a.chars().all(safe) { a.to_owned() } else { format!("'{}'", a.replace('\'', "'\\''")) }
 }
 
 /// Scenario of run `k` of the campaign seeded `seed`: every dispersion drawn (not
@@ -105,16 +125,18 @@ pub fn simulate(s: &Scenario, o: &Overrides) -> Row {
     summary::build(&id, &record, &criteria, &exit)
 }
 
-/// The columns of the campaign's `runs.csv`: every scalar summary key a run of `s` can
-/// hold (the modes its sequence enables, its wheels, thrusters and criteria), fixed
-/// before the first run so that rows can be appended as runs finish.
+/// The columns of the campaign's `runs.csv`: the values each run drew
+/// ([`drawn_columns`]), then every scalar summary key a run of `s` can hold (the modes
+/// its sequence enables, its wheels, thrusters and criteria), fixed before the first run
+/// so that rows can be appended as runs finish.
 fn table_columns(s: &Scenario, o: &Overrides) -> Result<Vec<String>, String> {
     let nominal = resolve::resolve(s, o).map_err(|e| e.to_string())?;
     let sequence = &nominal.fsw.config().sequence;
     let modes: Vec<&str> =
         aocs_fsw::ModeId::ALL.iter().filter(|m| sequence.is_enabled(**m)).map(|m| m.name()).collect();
     let (wheels, thrusters) = (nominal.plant.body.wheels.len(), nominal.plant.thrusters.len());
-    Ok(summary::scalar_keys(&nominal.spec.criteria, wheels, thrusters, &modes))
+    let summary = summary::scalar_keys(&nominal.spec.criteria, wheels, thrusters, &modes);
+    Ok(drawn_columns(&s.edge).into_iter().chain(summary).collect())
 }
 
 /// `runs.csv` as it stands in `dir` (with `--resume`), or a new one with just its header.
@@ -165,7 +187,9 @@ pub fn campaign(s: &Scenario, options: &McOptions, dir: &Path, interrupt: &Inter
             if interrupt.raised() || shared.lock().is_ok_and(|g| g.0.contains(k)) {
                 return;
             }
-            let row = simulate(&run_scenario(s, seed, k), &o);
+            let run = run_scenario(s, seed, k);
+            let mut row = simulate(&run, &o);
+            row.extend(drawn_values(&run.edge).into_iter().map(|(name, v)| (name, json!(v))));
             progress.run_done(summary::passed(&row));
             if let Ok(mut g) = shared.lock() {
                 let line = g.0.insert(k, &row);
@@ -198,7 +222,8 @@ pub fn campaign(s: &Scenario, options: &McOptions, dir: &Path, interrupt: &Inter
         return Exit::Interrupted(interrupt.signal().unwrap_or(crate::interrupt::Signal::Interrupt));
     }
     let plain: Vec<Row> = table.rows().into_iter().map(|(_, r)| r).collect();
-    if table::pass_rates(&plain).0 < 1.0 { Exit::Fail } else { Exit::Pass }
+    let all = table::pass_counts(&plain).0;
+    if all.hits < all.runs { Exit::Fail } else { Exit::Pass }
 }
 
 fn write_outputs(s: &Scenario, options: &McOptions, dir: &Path, table: &Table) -> std::io::Result<()> {
@@ -206,8 +231,18 @@ fn write_outputs(s: &Scenario, options: &McOptions, dir: &Path, table: &Table) -
     output::write_atomic(dir, RUNS_FILE, table.to_csv().as_bytes())?;
     output::write_atomic(dir, STATS_FILE, table::stats_csv(&rows).as_bytes())?;
     let plain: Vec<Row> = rows.iter().map(|(_, r)| r.clone()).collect();
-    let (rate, per) = table::pass_rates(&plain);
-    let criteria: serde_json::Map<String, Value> = per.iter().map(|(k, v)| (k.clone(), rate_json(*v))).collect();
+    let passes = table::pass_counts(&plain);
+    let worst = margins::worst(&rows, report::WORST_RUNS);
+    let replay = |k: usize| options.replay_command(s, k, dir);
+    let criteria: serde_json::Map<String, Value> =
+        passes.1.iter().map(|(k, c)| (k.clone(), rate_json(c.rate()))).collect();
+    let intervals: serde_json::Map<String, Value> = passes.1.iter().map(|(k, c)| (k.clone(), ci_json(*c))).collect();
+    let worst_json: Vec<Value> = worst
+        .iter()
+        .map(
+            |w| json!({"run": w.run, "margin": rate_json(w.margin), "criterion": w.criterion, "replay": replay(w.run)}),
+        )
+        .collect();
     let report = json!({
         "scenario": s.edge.name,
         "scenario_file": s.file,
@@ -216,21 +251,37 @@ fn write_outputs(s: &Scenario, options: &McOptions, dir: &Path, table: &Table) -
         "planned_duration_s": resolve::planned_duration(&s.edge, &options.overrides()),
         "runs_planned": options.runs,
         "runs_done": rows.len(),
-        "pass_rate": rate_json(rate),
+        "pass_rate": rate_json(passes.0.rate()),
+        "pass_rate_ci95": ci_json(passes.0),
         "criteria_pass_rate": criteria,
+        "criteria_pass_rate_ci95": intervals,
+        "worst_runs": worst_json,
         "dispersions": serde_json::to_value(&s.edge.dispersions).unwrap_or(Value::Null),
     });
     let mut text = serde_json::to_string_pretty(&report).map_err(std::io::Error::other)?;
     text.push('\n');
     output::write_atomic(dir, CAMPAIGN_FILE, text.as_bytes())?;
-    let passed = plain.iter().filter(|r| summary::passed(r)).count();
+    let variant = if options.ci { " (ci)" } else { "" };
+    let title = format!("{}{variant}: Monte Carlo campaign, seed {}", s.edge.name, options.seed(s));
+    let drawn = drawn_columns(&s.edge);
+    let cx = report::Context { title, rows: &rows, drawn: &drawn, passes: &passes, worst: &worst, replay: &replay };
+    let html = report::html(&cx).map_err(std::io::Error::other)?;
+    output::write_atomic(dir, REPORT_FILE, html.as_bytes())?;
     // The files are written; a closed or failing standard output loses only this report.
-    let _ = crate::out!("{}: {passed} of {} runs passed ({:.1} %)", s.file, rows.len(), 100.0 * rate);
-    for (name, r) in &per {
-        let _ = crate::out!("  {name}: {:.1} % pass", 100.0 * r);
+    let _ = crate::out!("{}: {} of {} runs passed, {}", s.file, passes.0.hits, rows.len(), report::rate_text(passes.0));
+    for (name, c) in &passes.1 {
+        let _ = crate::out!("  {name}: {} pass", report::rate_text(*c));
     }
-    let _ = crate::out!("{}: runs.csv, stats.csv, campaign.json", dir.display());
+    if let Some(w) = worst.first() {
+        let _ = crate::out!("worst run {} (margin {:.4}, {}): {}", w.run, w.margin, w.criterion, replay(w.run));
+    }
+    let _ = crate::out!("{}: runs.csv, stats.csv, campaign.json, report.html", dir.display());
     Ok(())
+}
+
+/// A 95 % interval as `[low, high]`, or `null` for no run.
+fn ci_json(c: table::PassCount) -> Value {
+    c.ci95().map_or(Value::Null, |(lo, hi)| json!([rate_json(lo), rate_json(hi)]))
 }
 
 fn rate_json(v: f64) -> Value {

@@ -5,6 +5,10 @@
 //! dispersions, each quantity on its own stream (`StreamKind::Scenario`, the quantity's
 //! index in `Quantity::ALL`), so adding a dispersion does not change what the others
 //! draw, and run `k` can be redone alone from `(S, k)`.
+//!
+//! What a run drew goes into its row of `runs.csv` ([`drawn_columns`], [`drawn_values`]):
+//! one column per element, `drawn.<key>[i]` for a quantity of the body (`i` the axis)
+//! and `drawn.<key>[n][i]` for one of each wheel or thruster `n`, in the key's unit.
 
 use aocs_plant::rng::{NoiseStream, StreamKind, stream_id};
 
@@ -51,6 +55,39 @@ pub fn draw(edge: &ScenarioFile, run_seed: u64) -> ScenarioFile {
     e
 }
 
+/// The column names of the elements of `q` in scenario `s`, in the order of its
+/// `fixed` list (element `3 n + i` of a per-wheel or per-thruster quantity is `[n][i]`).
+fn element_names(q: Quantity, s: &ScenarioFile) -> Vec<String> {
+    let per_unit = matches!(q, Quantity::WheelMisalignment | Quantity::ThrusterMisalignment);
+    (0..q.count(s))
+        .map(|e| {
+            if per_unit {
+                format!("drawn.{}[{}][{}]", q.key(), e / 3, e % 3)
+            } else {
+                format!("drawn.{}[{e}]", q.key())
+            }
+        })
+        .collect()
+}
+
+/// The drawn-value columns of a campaign over `s`: every element of every quantity its
+/// `[dispersions]` holds, in stream order.
+pub fn drawn_columns(s: &ScenarioFile) -> Vec<String> {
+    Quantity::ALL.into_iter().filter(|q| s.dispersions.get(*q).is_some()).flat_map(|q| element_names(q, s)).collect()
+}
+
+/// The values a run drew, by [`drawn_columns`] name, from its scenario as [`draw`]
+/// made it (every spread `fixed`).
+pub fn drawn_values(drawn: &ScenarioFile) -> Vec<(String, f64)> {
+    Quantity::ALL
+        .into_iter()
+        .filter_map(|q| drawn.dispersions.get(q).map(|spread| (q, spread)))
+        .flat_map(|(q, spread)| {
+            element_names(q, drawn).into_iter().enumerate().filter_map(|(i, name)| spread.fixed(i).map(|v| (name, v)))
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -76,5 +113,23 @@ mod tests {
         assert!(u.iter().all(|x| x.abs() <= 0.5));
         assert!(u.iter().any(|x| *x > 0.49) && u.iter().any(|x| *x < -0.49));
         assert_eq!(draws(&Spread::Fixed(Values::Each(vec![1.0, 2.0])), 2, &mut stream), vec![1.0, 2.0]);
+    }
+
+    #[test]
+    fn every_drawn_element_is_a_named_column_with_its_fixed_value() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/configs/leo_rw_slew.toml");
+        let edge = crate::scenario::parse(path, &std::fs::read_to_string(path).unwrap()).unwrap().edge;
+        let columns = drawn_columns(&edge);
+        // inertia 3, four wheels' axes 12, gyro bias 3, noise scale 1, attitude 3, rate 3.
+        assert_eq!(columns.len(), 25, "{columns:?}");
+        assert_eq!(columns[0], "drawn.inertia_scale[0]");
+        assert_eq!(columns[3], "drawn.wheel_misalignment_deg[0][0]");
+        assert_eq!(columns[14], "drawn.wheel_misalignment_deg[3][2]");
+        assert_eq!(columns[18], "drawn.sensor_noise_scale[0]");
+        let drawn = draw(&edge, 42);
+        let values = drawn_values(&drawn);
+        assert_eq!(values.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>(), columns);
+        let Some(Spread::Fixed(Values::Each(wheels))) = &drawn.dispersions.wheel_misalignment_deg else { panic!() };
+        assert_eq!(values[3..15].iter().map(|(_, v)| *v).collect::<Vec<_>>(), *wheels);
     }
 }

@@ -224,11 +224,31 @@ fn num(v: f64) -> String {
     cell(serde_json::Number::from_f64(v).map(Value::Number).as_ref())
 }
 
-/// The fraction of `rows` whose `passed` is true, and per criterion (`pass.X.verdict`)
-/// the fraction of runs where it held, among runs that evaluated it.
-pub fn pass_rates(rows: &[Row]) -> (f64, Vec<(String, f64)>) {
-    #[allow(clippy::cast_precision_loss)]
-    let rate = |hits: usize, n: usize| if n == 0 { f64::NAN } else { hits as f64 / n as f64 };
+/// How many runs held a criterion, of how many that evaluated it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PassCount {
+    /// Runs that held it.
+    pub hits: usize,
+    /// Runs that evaluated it.
+    pub runs: usize,
+}
+
+impl PassCount {
+    /// The fraction that held it (NaN for no run).
+    pub fn rate(self) -> f64 {
+        #[allow(clippy::cast_precision_loss)]
+        if self.runs == 0 { f64::NAN } else { self.hits as f64 / self.runs as f64 }
+    }
+
+    /// The 95 % Wilson score interval of the rate ([`super::confidence::wilson`]).
+    pub fn ci95(self) -> Option<(f64, f64)> {
+        super::confidence::wilson(self.hits, self.runs, super::confidence::Z_95)
+    }
+}
+
+/// The runs of `rows` whose `passed` is true, and per criterion (`pass.X.verdict`) the
+/// runs where it held, among runs that evaluated it.
+pub fn pass_counts(rows: &[Row]) -> (PassCount, Vec<(String, PassCount)>) {
     let passed = rows.iter().filter(|r| r.get("passed") == Some(&Value::Bool(true))).count();
     let criteria: BTreeSet<&String> = rows.iter().flat_map(|r| r.keys().filter(|k| k.ends_with(".verdict"))).collect();
     let per = criteria
@@ -236,10 +256,11 @@ pub fn pass_rates(rows: &[Row]) -> (f64, Vec<(String, f64)>) {
         .map(|k| {
             let verdicts: Vec<&Value> = rows.iter().filter_map(|r| r.get(k)).collect();
             let hits = verdicts.iter().filter(|v| v.as_str() == Some("pass")).count();
-            (k.trim_start_matches("pass.").trim_end_matches(".verdict").to_owned(), rate(hits, verdicts.len()))
+            let name = k.trim_start_matches("pass.").trim_end_matches(".verdict").to_owned();
+            (name, PassCount { hits, runs: verdicts.len() })
         })
         .collect();
-    (rate(passed, rows.len()), per)
+    (PassCount { hits: passed, runs: rows.len() }, per)
 }
 
 #[cfg(test)]
@@ -278,7 +299,7 @@ mod tests {
         assert_eq!(rows[0].1["x_deg"], 0.5);
         assert!(!rows[1].1.contains_key("x_deg"));
         let plain: Vec<Row> = rows.into_iter().map(|(_, r)| r).collect();
-        assert_eq!(pass_rates(&plain).0, 0.5);
+        assert_eq!(pass_counts(&plain).0, PassCount { hits: 1, runs: 2 });
         assert!(Table::parse(&csv, "run,other").is_err());
     }
 }
