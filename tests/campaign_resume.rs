@@ -1,7 +1,8 @@
 //! A campaign keeps every run it finished whatever stops it: `aocs mc --runs 200 --ci`
 //! on `configs/leo_rw_slew.toml` killed (SIGKILL) once `runs.csv` holds 20 rows keeps
 //! them, `--resume` completes the campaign, and its `runs.csv` is byte for byte the one
-//! of a campaign never interrupted; stopped by SIGTERM it exits 143 and writes the
+//! of a campaign never interrupted (its drawn-value columns and report included);
+//! stopped by SIGTERM it exits 143 and writes the
 //! statistics of the runs it finished.
 
 use std::path::{Path, PathBuf};
@@ -66,6 +67,11 @@ fn a_killed_campaign_keeps_its_runs_and_resumes_to_the_uninterrupted_table() {
     assert_eq!(resumed.len(), 200);
     assert!(a == b, "the resumed runs.csv differs from the uninterrupted one");
     assert_eq!(std::fs::read(killed.join("stats.csv")).unwrap(), std::fs::read(whole.join("stats.csv")).unwrap());
+    // The report of the resumed campaign is the uninterrupted one's (its replay
+    // commands name its own directory).
+    let report =
+        |dir: &Path| std::fs::read_to_string(dir.join("report.html")).unwrap().replace(dir.to_str().unwrap(), "DIR");
+    assert!(report(&killed) == report(&whole), "the resumed report.html differs from the uninterrupted one");
     std::fs::remove_dir_all(&killed).ok();
     std::fs::remove_dir_all(&whole).ok();
 }
