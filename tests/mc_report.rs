@@ -1,5 +1,5 @@
 //! `aocs mc configs/leo_rw_slew.toml --runs 200 --ci`: `runs.csv` has a column per
-//! drawn element, `report.html` a histogram per numeric `[pass]` metric and a scatter
+//! drawn element, `report.html` a histogram per `[pass]` metric and a scatter
 //! per drawn column whose Spearman rho (recomputed here from `runs.csv`) is the
 //! largest of that column's, the pass rate's Wilson interval is that of the rows, and
 //! the replay command printed for the worst run (worst recomputed here from the margins
@@ -160,12 +160,12 @@ fn a_200_run_campaign_reports_every_criterion_and_drawn_quantity_and_replays_its
     let ci = &campaign["pass_rate_ci95"];
     assert!((ci[0].as_f64().unwrap() - lo).abs() < 1e-12 && (ci[1].as_f64().unwrap() - hi).abs() < 1e-12, "{ci}");
 
-    // report.html: a histogram per numeric criterion of [ci.pass], with every run that
-    // has a value as a count; a scatter per drawn column, against the criterion of
+    // report.html: a histogram per criterion of [ci.pass] (runs per outcome for the mode
+    // and the sequence); a scatter per drawn column, against the criterion of
     // largest |rho|, with that rho.
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     let numeric: Vec<String> = ["max_pointing_error_deg", "max_wheel_speed_rpm"].map(str::to_owned).to_vec();
-    for c in &numeric {
+    for c in ["final_mode", "mode_sequence", "max_pointing_error_deg", "max_wheel_speed_rpm"] {
         assert!(html.contains(&format!("<figure id=\"histogram-{c}\"><svg")), "no histogram of {c}");
     }
     let figure = |id: &str| {

@@ -1,10 +1,11 @@
 //! The campaign report's charts, SVG on plotters' backend with the single-run plots'
 //! helpers ([`crate::report::plots::chart`]): the histogram of a `[pass]` metric over
-//! the runs with its limit, and a drawn quantity against a criterion, run by run.
+//! the runs with its limit (or its runs per outcome when it has no number), and a drawn quantity against a criterion, run by run.
 
 use std::ops::Range;
 
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::report::plots::chart::{err, linear_range};
 use crate::report::plots::data::Series;
@@ -85,6 +86,40 @@ pub fn metric_histogram(title: &str, metric: Axis<'_>, limit: Option<f64>) -> Re
             #[allow(clippy::cast_precision_loss)]
             let line = LineSeries::new([(l, 0.0), (l, top as f64 * 1.1)], FAIL.stroke_width(2));
             chart.draw_series(line).map_err(err)?;
+        }
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
+/// Runs per outcome of a criterion with no number (a final mode, a verdict): one bar
+/// per `(outcome, runs, failed)`, red when that outcome fails the criterion.
+///
+/// # Errors
+/// A plotters layout or drawing failure.
+pub fn outcome_bars(title: &str, label: &str, outcomes: &[(String, usize, bool)]) -> Result<String, String> {
+    let top = outcomes.iter().map(|o| o.1).max().unwrap_or(0).max(1);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        #[allow(clippy::cast_precision_loss)]
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 16))
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(0.0..outcomes.len().max(1) as f64, 0.0..top as f64 * 1.15)
+            .map_err(err)?;
+        chart.configure_mesh().disable_x_mesh().x_labels(0).x_desc(label).y_desc("runs").draw().map_err(err)?;
+        #[allow(clippy::cast_precision_loss)]
+        for (i, (name, runs, failed)) in outcomes.iter().enumerate() {
+            let (x, y, color) = (i as f64, *runs as f64, if *failed { FAIL } else { PASS });
+            chart
+                .draw_series([Rectangle::new([(x + 0.1, 0.0), (x + 0.9, y)], color.mix(0.7).filled())])
+                .map_err(err)?;
+            let style = TextStyle::from(("sans-serif", 14)).pos(Pos::new(HPos::Center, VPos::Bottom));
+            chart.draw_series([Text::new(format!("{name}: {runs}"), (x + 0.5, y), style)]).map_err(err)?;
         }
         root.present().map_err(err)?;
     }

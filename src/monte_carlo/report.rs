@@ -108,7 +108,10 @@ fn worst_table(out: &mut String, cx: &Context<'_>) {
 }
 
 fn histograms(out: &mut String, cx: &Context<'_>, numeric: &[String]) -> Result<(), String> {
-    out.push_str("<h2>Pass metrics against their limits</h2>\n<p>Red line: the limit.</p>\n<div class=\"grid\">\n");
+    out.push_str(
+        "<h2>Pass metrics against their limits</h2>\n<p>Red line: the limit; a criterion with no number \
+         shows its runs per outcome, red where it fails.</p>\n<div class=\"grid\">\n",
+    );
     for name in numeric {
         let values: Vec<f64> = cx.rows.iter().filter_map(|(_, r)| margins::value(r, name)).collect();
         let limit = cx.rows.iter().find_map(|(_, r)| margins::limit(r, name));
@@ -118,8 +121,28 @@ fn histograms(out: &mut String, cx: &Context<'_>, numeric: &[String]) -> Result<
         let svg = charts::metric_histogram(&title, Axis { label: &label, values: &values }, limit)?;
         let _ = writeln!(out, "<figure id=\"histogram-{}\">{svg}</figure>", esc(name));
     }
+    for name in margins::criteria(cx.rows).iter().filter(|n| !numeric.contains(n)) {
+        let required = cx.rows.iter().find_map(|(_, r)| r.get(&format!("pass.{name}.limit"))?.as_str());
+        let title = required.map_or_else(|| name.clone(), |l| format!("{name} (limit {l})"));
+        let svg = charts::outcome_bars(&title, &format!("pass.{name}.value"), &outcomes(cx.rows, name))?;
+        let _ = writeln!(out, "<figure id=\"histogram-{}\">{svg}</figure>", esc(name));
+    }
     out.push_str("</div>\n");
     Ok(())
+}
+
+/// The outcomes of criterion `name` with no number: its value where a string (a final
+/// mode), else its verdict (a mode sequence), with the runs of each and whether it failed.
+fn outcomes(rows: &[(usize, Row)], name: &str) -> Vec<(String, usize, bool)> {
+    let mut counts = std::collections::BTreeMap::<String, (usize, bool)>::new();
+    for (_, r) in rows {
+        let verdict = r.get(&format!("pass.{name}.verdict")).and_then(serde_json::Value::as_str);
+        let Some(verdict) = verdict else { continue };
+        let value = r.get(&format!("pass.{name}.value")).and_then(serde_json::Value::as_str).unwrap_or(verdict);
+        let entry = counts.entry(value.to_owned()).or_default();
+        *entry = (entry.0 + 1, entry.1 || verdict == "fail");
+    }
+    counts.into_iter().map(|(k, (n, f))| (k, n, f)).collect()
 }
 
 /// Spearman's rho of every drawn quantity (rows) against every numeric criterion.
