@@ -4,6 +4,7 @@
 
 use std::ops::Range;
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -52,6 +53,32 @@ fn range_with(values: &[f64], also: Option<f64>) -> Range<f64> {
     linear_range(&[Series { name: String::new(), points }])
 }
 
+/// The chart type every report chart draws on.
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// An SVG chart of `title` over `x` and `y` (value labels `y_area` px wide), drawn by
+/// `draw` (mesh and series).
+fn svg_chart<F>(title: &str, x: Range<f64>, y: Range<f64>, y_area: u32, draw: F) -> Result<String, String>
+where
+    F: FnOnce(&mut Chart<'_, '_>) -> Result<(), String>,
+{
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 16))
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(y_area)
+            .build_cartesian_2d(x, y)
+            .map_err(err)?;
+        draw(&mut chart)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
+
 /// The histogram of `metric` over the runs, binned over the values' range, the limit
 /// drawn as a vertical line.
 ///
@@ -62,18 +89,9 @@ pub fn metric_histogram(title: &str, metric: Axis<'_>, limit: Option<f64>) -> Re
     let bins = bin_count(metric.values.len());
     let counts = histogram(metric.values, &binned, bins);
     let top = counts.iter().copied().max().unwrap_or(0).max(1);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        #[allow(clippy::cast_precision_loss)]
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 16))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(x.clone(), 0.0..top as f64 * 1.1)
-            .map_err(err)?;
+    #[allow(clippy::cast_precision_loss)]
+    let height = top as f64 * 1.1;
+    svg_chart(title, x, 0.0..height, 50, |chart| {
         chart.configure_mesh().x_desc(metric.label).y_desc("runs").draw().map_err(err)?;
         let width = (binned.end - binned.start) / bins as f64;
         #[allow(clippy::cast_precision_loss)]
@@ -83,13 +101,10 @@ pub fn metric_histogram(title: &str, metric: Axis<'_>, limit: Option<f64>) -> Re
         });
         chart.draw_series(bars).map_err(err)?;
         if let Some(l) = limit {
-            #[allow(clippy::cast_precision_loss)]
-            let line = LineSeries::new([(l, 0.0), (l, top as f64 * 1.1)], FAIL.stroke_width(2));
-            chart.draw_series(line).map_err(err)?;
+            chart.draw_series(LineSeries::new([(l, 0.0), (l, height)], FAIL.stroke_width(2))).map_err(err)?;
         }
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// Runs per outcome of a criterion with no number (a final mode, a verdict): one bar
@@ -99,18 +114,9 @@ pub fn metric_histogram(title: &str, metric: Axis<'_>, limit: Option<f64>) -> Re
 /// A plotters layout or drawing failure.
 pub fn outcome_bars(title: &str, label: &str, outcomes: &[(String, usize, bool)]) -> Result<String, String> {
     let top = outcomes.iter().map(|o| o.1).max().unwrap_or(0).max(1);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        #[allow(clippy::cast_precision_loss)]
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 16))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(0.0..outcomes.len().max(1) as f64, 0.0..top as f64 * 1.15)
-            .map_err(err)?;
+    #[allow(clippy::cast_precision_loss)]
+    let (x, y) = (0.0..outcomes.len().max(1) as f64, 0.0..top as f64 * 1.15);
+    svg_chart(title, x, y, 50, |chart| {
         chart.configure_mesh().disable_x_mesh().x_labels(0).x_desc(label).y_desc("runs").draw().map_err(err)?;
         #[allow(clippy::cast_precision_loss)]
         for (i, (name, runs, failed)) in outcomes.iter().enumerate() {
@@ -121,9 +127,8 @@ pub fn outcome_bars(title: &str, label: &str, outcomes: &[(String, usize, bool)]
             let style = TextStyle::from(("sans-serif", 14)).pos(Pos::new(HPos::Center, VPos::Bottom));
             chart.draw_series([Text::new(format!("{name}: {runs}"), (x + 0.5, y), style)]).map_err(err)?;
         }
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// `y` against `x` run by run, runs that failed the criterion in red, its limit a
@@ -133,17 +138,7 @@ pub fn outcome_bars(title: &str, label: &str, outcomes: &[(String, usize, bool)]
 /// A plotters layout or drawing failure.
 pub fn scatter(title: &str, x: Axis<'_>, y: Axis<'_>, failed: &[bool], limit: Option<f64>) -> Result<String, String> {
     let (xr, yr) = (range_with(x.values, None), range_with(y.values, limit));
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 16))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(70)
-            .build_cartesian_2d(xr.clone(), yr)
-            .map_err(err)?;
+    svg_chart(title, xr.clone(), yr, 70, |chart| {
         chart.configure_mesh().x_desc(x.label).y_desc(y.label).draw().map_err(err)?;
         let points = x.values.iter().zip(y.values).zip(failed).map(|((a, b), f)| {
             let color = if *f { FAIL } else { PASS };
@@ -153,9 +148,8 @@ pub fn scatter(title: &str, x: Axis<'_>, y: Axis<'_>, failed: &[bool], limit: Op
         if let Some(l) = limit {
             chart.draw_series(LineSeries::new([(xr.start, l), (xr.end, l)], FAIL.stroke_width(1))).map_err(err)?;
         }
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 #[cfg(test)]
