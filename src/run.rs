@@ -14,10 +14,11 @@ use crate::closed_loop::{Harness, SimulationError};
 use crate::interrupt::{Interrupt, Signal};
 use crate::output::{self, MCAP_FILE, SUMMARY_FILE};
 use crate::progress::Progress;
+use crate::report::plots::pointing::Pointing;
 use crate::report::plots::{self, PlotOptions};
 use crate::report::record::Record;
 use crate::report::summary::{self, ExitReason, RunId};
-use crate::resolve::{Resolved, RunSpec};
+use crate::resolve::{Criteria, Resolved, RunSpec};
 use crate::telemetry::sink::LogFile;
 use crate::telemetry::{Logger, McapLog, RunInfo, TelemetryError};
 
@@ -225,10 +226,13 @@ pub fn prepare_dir(dir: &Path, scenario_file: &Path, force: bool) -> Result<(), 
 
 /// Writes the plots of the finished log `mcap_path` into `dir`; false after reporting a
 /// failure on stderr, naming the file.
-fn write_plots(id: &RunId<'_>, options: &RunOptions, mcap_path: &Path, dir: &Path) -> bool {
+fn write_plots(id: &RunId<'_>, criteria: &Criteria, options: &RunOptions, mcap_path: &Path, dir: &Path) -> bool {
     let ci = if id.ci { " (ci)" } else { "" };
-    let plot_options =
-        PlotOptions { title: format!("{}{ci}, seed {}", id.scenario, id.seed), fail_write: options.fail_plot_write };
+    let plot_options = PlotOptions {
+        title: format!("{}{ci}, seed {}", id.scenario, id.seed),
+        pointing: Pointing::of(criteria),
+        fail_write: options.fail_plot_write,
+    };
     match plots::write_all(mcap_path, dir, &plot_options) {
         Ok(_) => true,
         Err(e) => {
@@ -311,7 +315,7 @@ pub fn execute_on(spec: &RunSpec, h: &mut Harness, options: &RunOptions, dir: &P
         crate::err!("aocs: {}: {e}", summary_path.display());
         return Exit::Runtime;
     }
-    if options.plots && !write_plots(&id, options, &mcap_path, dir) {
+    if options.plots && !write_plots(&id, criteria, options, &mcap_path, dir) {
         code = Exit::Runtime;
     }
     if code == Exit::Pass && !summary::passed(&summary) {

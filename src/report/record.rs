@@ -22,6 +22,8 @@ pub struct Sample<'a> {
     pub mode: &'a str,
     /// The methods the mode flew.
     pub profile: ModeProfile,
+    /// The flight software's target attitude, inertial to target, scalar last [-].
+    pub target: [f64; 4],
     /// Attitude error roll, pitch, yaw \[rad\].
     pub attitude_error: [f64; 3],
     /// Body rate magnitude [rad/s].
@@ -65,7 +67,8 @@ pub struct FaultRecord {
 pub struct ModeStats {
     /// Time spent in the mode \[s\].
     pub time: f64,
-    /// Largest absolute error per axis after settling \[rad\] (None before any sample).
+    /// Largest absolute error per axis from the settle time after the last target change
+    /// on \[rad\] (None before any settled sample).
     pub peak_error: Option<[f64; 3]>,
     /// Last error per axis in the mode \[rad\].
     pub final_error: Option<[f64; 3]>,
@@ -79,7 +82,8 @@ pub struct Record {
     settle: f64,
     pointing_after: f64,
     last_time: Option<f64>,
-    mode_entered: f64,
+    last_target: Option<[f64; 4]>,
+    target_changed: f64,
     /// Current (last sampled) mode.
     pub mode: String,
     /// Statistics per mode.
@@ -110,6 +114,20 @@ pub struct Record {
     pub final_spin_axis: [f64; 3],
 }
 
+/// Smallest rotation of the target between two flight-software cycles that counts as a
+/// new target rather than one tracked \[rad\]: 1 deg, ten times what the fastest tracked
+/// target of the shipped scenarios (a 0.8-5 deg/s slew reference, a 0.5 deg/s sun search,
+/// the orbit frame at 0.06 deg/s) turns in a 0.1 s cycle, far below the jumps of a mode
+/// that points elsewhere or a `point_at` command (tens of degrees).
+pub const TARGET_JUMP: f64 = 1.0 * std::f64::consts::PI / 180.0;
+
+/// The angle of the rotation between two attitude quaternions, `2 acos |q_a · q_b|`
+/// (Sidi Eq. 7.2.14's error angle, for either sign of either quaternion) \[rad\].
+fn rotation_between(a: &[f64; 4], b: &[f64; 4]) -> f64 {
+    let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    2.0 * dot.abs().min(1.0).acos()
+}
+
 fn peak(acc: Option<[f64; 3]>, e: [f64; 3]) -> [f64; 3] {
     let a = acc.unwrap_or([0.0; 3]);
     [a[0].max(e[0].abs()), a[1].max(e[1].abs()), a[2].max(e[2].abs())]
@@ -125,8 +143,9 @@ fn grow_max(acc: &mut Vec<f64>, values: &[f64]) {
 }
 
 impl Record {
-    /// An empty record; `settle` \[s\] is left out of each mode's statistics after entry
-    /// and the pointing peak counts from `pointing_after` \[s\].
+    /// An empty record; `settle` \[s\] after each target change (the first sample, a
+    /// target turning by more than [`TARGET_JUMP`] in one cycle) is left out of the
+    /// modes' error statistics, and the pointing peak counts from `pointing_after` \[s\].
     pub fn new(settle: f64, pointing_after: f64, thrusters: usize) -> Self {
         Self { settle, pointing_after, actuators: Flows::new(thrusters), ..Self::default() }
     }
@@ -135,12 +154,15 @@ impl Record {
     pub fn sample(&mut self, s: &Sample<'_>) {
         if self.mode != s.mode {
             self.mode = s.mode.to_owned();
-            self.mode_entered = s.time;
         }
+        if self.last_target.is_none_or(|last| rotation_between(&last, &s.target) > TARGET_JUMP) {
+            self.target_changed = s.time;
+        }
+        self.last_target = Some(s.target);
         let dt = self.last_time.map_or(0.0, |t| s.time - t);
         self.last_time = Some(s.time);
         self.time = s.time;
-        let settled = s.time - self.mode_entered >= self.settle;
+        let settled = s.time - self.target_changed >= self.settle;
         let stats = self.modes.entry(s.mode.to_owned()).or_default();
         stats.time += dt;
         stats.profile = s.profile;
@@ -219,6 +241,7 @@ impl Record {
             time: h.time(),
             mode: h.fsw().mode().name(),
             profile: h.last_output().telemetry.profile,
+            target: h.last_output().telemetry.target.q,
             attitude_error: [error.x, error.y, error.z],
             rate: h.plant().body_rate().norm(),
             wheel_speed: speeds,
@@ -232,12 +255,19 @@ impl Record {
 mod tests {
     use super::*;
 
-    fn feed(r: &mut Record, time: f64, mode: &str, err_deg: f64) {
+    /// Inertial to target: a rotation by `deg` about Z.
+    fn about_z(deg: f64) -> [f64; 4] {
+        let half = deg.to_radians() / 2.0;
+        [0.0, 0.0, half.sin(), half.cos()]
+    }
+
+    fn feed(r: &mut Record, time: f64, mode: &str, target: [f64; 4], err_deg: f64) {
         let e = err_deg.to_radians();
         r.sample(&Sample {
             time,
             mode,
             profile: aocs_fsw::modes::ModeProfile::default(),
+            target,
             attitude_error: [e, -2.0 * e, 0.0],
             rate: 0.0,
             wheel_speed: &[1.0, -3.0],
@@ -247,21 +277,53 @@ mod tests {
     }
 
     #[test]
-    fn mode_time_and_settled_peaks() {
+    fn mode_time_and_peaks_settled_after_the_target_switch() {
         let mut r = Record::new(10.0, 0.0, 0);
         for i in 0..=100 {
             let t = f64::from(i);
-            let (mode, err) = if i < 50 { ("acquire", 5.0) } else { ("normal", if i < 55 { 3.0 } else { 0.1 }) };
-            feed(&mut r, t, mode, err);
+            // `normal` points 90 deg away from `acquire`'s target, with a 3 deg transient.
+            let (mode, target, err) = if i < 50 {
+                ("acquire", about_z(0.0), 5.0)
+            } else {
+                ("normal", about_z(90.0), if i < 55 { 3.0 } else { 0.1 })
+            };
+            feed(&mut r, t, mode, target, err);
         }
         assert!((r.modes["acquire"].time - 49.0).abs() < 1e-12);
         assert!((r.modes["normal"].time - 51.0).abs() < 1e-12);
-        // The 3 deg transient at entry falls in the 10 s settling window.
+        // The 3 deg transient after the switch falls in the 10 s settling window.
         let peak = r.modes["normal"].peak_error.unwrap();
         assert!((peak[1].to_degrees() - 0.2).abs() < 1e-9);
         assert!((r.peak_pointing_error.unwrap()[1].to_degrees() - 10.0).abs() < 1e-9);
         assert_eq!(r.peak_wheel_speed, vec![1.0, 3.0]);
         // The axis turned 1 deg per sample about X.
         assert!((r.spin_axis_travel().to_degrees() - 100.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn settling_restarts_on_a_new_target_in_the_mode_and_not_on_an_entry_that_keeps_it() {
+        let mut r = Record::new(10.0, 0.0, 0);
+        for i in 0..=100 {
+            let t = f64::from(i);
+            // `hold` enters at 20 s on the same target (a 2 deg error counts at once); a
+            // new target 30 deg away at 60 s gives a 4 deg transient for 5 s, then 0.5 deg.
+            let target = about_z(if i < 60 { 0.0 } else { 30.0 });
+            let err = match i {
+                0..20 => 0.1,
+                20..22 => 2.0,
+                60..65 => 4.0,
+                _ => 0.5,
+            };
+            feed(&mut r, t, if i < 20 { "acquire" } else { "hold" }, target, err);
+        }
+        // Roll peak in `hold`: the 2 deg right after its entry, not the 4 deg after 60 s.
+        assert!((r.modes["hold"].peak_error.unwrap()[0].to_degrees() - 2.0).abs() < 1e-9);
+        // A target tracked at 0.5 deg per cycle (under TARGET_JUMP) never restarts it.
+        let mut tracked = Record::new(10.0, 0.0, 0);
+        for i in 0..=30 {
+            let err = if i == 15 { 3.0 } else { 0.1 };
+            feed(&mut tracked, f64::from(i), "hold", about_z(0.5 * f64::from(i)), err);
+        }
+        assert!((tracked.modes["hold"].peak_error.unwrap()[0].to_degrees() - 3.0).abs() < 1e-9);
     }
 }

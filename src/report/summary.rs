@@ -256,6 +256,7 @@ mod tests {
                 time: f64::from(i),
                 mode: "normal",
                 profile: aocs_fsw::modes::ModeProfile::default(),
+                target: [0.0, 0.0, 0.0, 1.0],
                 attitude_error: [e, 0.0, 0.0],
                 rate: 0.001,
                 wheel_speed: &[100.0],

@@ -12,6 +12,13 @@ pub fn of(s: &ScenarioFile, ci: bool) -> Criteria {
     }
 }
 
+/// Settle time when `[pass]` gives no `settle_s` \[s\]: the time a mode's error
+/// statistics wait after the target changes. Five minutes covers the large-angle
+/// transients of the shipped scenarios' pointing laws (leo_rw_slew's fine pointing takes
+/// about 200 s from a 92 deg target switch to 0.1 deg), so a mode's peak error is its
+/// pointing once converged, not the switch.
+pub const DEFAULT_SETTLE_S: f64 = 300.0;
+
 /// Pass criteria, SI.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Criteria {
@@ -23,7 +30,7 @@ pub struct Criteria {
     pub max_pointing_error: Option<f64>,
     /// Start of the pointing window \[s\].
     pub pointing_after: f64,
-    /// Time after each mode entry left out of that mode's statistics \[s\].
+    /// Time after each target change left out of the modes' error statistics \[s\].
     pub settle: f64,
     /// Largest final body rate magnitude [rad/s].
     pub max_final_rate: Option<f64>,
@@ -44,7 +51,7 @@ impl From<&Pass> for Criteria {
             mode_sequence: p.mode_sequence.clone(),
             max_pointing_error: p.max_pointing_error_deg.map(deg),
             pointing_after: p.pointing_after_s,
-            settle: p.settle_s,
+            settle: p.settle_s.unwrap_or(DEFAULT_SETTLE_S),
             max_final_rate: p.max_final_rate_deg_s.map(deg),
             max_wheel_speed: p.max_wheel_speed_rpm.map(rpm),
             max_thruster_on_time: p.max_thruster_on_time_s,

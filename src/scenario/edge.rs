@@ -914,10 +914,12 @@ pub struct Pass {
     #[serde(default)]
     #[schemars(extend("x-unit" = "s"), transform = ge(0.0))]
     pub pointing_after_s: f64,
-    /// Time after each mode entry left out of that mode's error statistics \[s\].
+    /// Time after each change of the flight software's target (the start, a mode entry
+    /// that points elsewhere, `point_at`) left out of the modes' error statistics \[s\];
+    /// absent: [`crate::resolve::criteria::DEFAULT_SETTLE_S`] (300 s).
     #[serde(default)]
     #[schemars(extend("x-unit" = "s"), transform = ge(0.0))]
-    pub settle_s: f64,
+    pub settle_s: Option<f64>,
     /// Largest allowed body rate magnitude at the end [deg/s].
     #[serde(default)]
     #[schemars(extend("x-unit" = "deg/s"), transform = gt(0.0))]

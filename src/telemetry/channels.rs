@@ -29,7 +29,8 @@ fn set_text(s: &mut String, text: &str) {
     s.push_str(text);
 }
 
-fn euler_321_deg(q: &Quaternion) -> [f64; 3] {
+/// Roll, pitch, yaw (3-2-1) of `q` \[deg\].
+pub fn euler_321_deg(q: &Quaternion) -> [f64; 3] {
     let e = EulerAngles::from_dcm(&q.dcm(), EulerSequence::S321);
     [e.roll.to_degrees(), e.pitch.to_degrees(), e.yaw.to_degrees()]
 }

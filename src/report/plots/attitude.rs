@@ -1,5 +1,6 @@
 //! Attitude plots: the error per axis (linear, and |error| on a log axis to read fine
-//! pointing and convergence), and the true body rates.
+//! pointing and convergence) over the attitude itself against its target, where a slew
+//! shows as the angles moving from one target to the next; and the true body rates.
 
 use super::chart::{Panel, figure};
 use super::data::RunData;
@@ -8,11 +9,14 @@ use super::data::RunData;
 pub const ERROR_LABEL: &str = "attitude error [deg]";
 /// Value-axis label of the log panel.
 pub const ABS_ERROR_LABEL: &str = "|attitude error| [deg]";
+/// Value-axis label of the attitude panel.
+pub const ATTITUDE_LABEL: &str = "attitude, 3-2-1 Euler angles [deg]";
 /// Value-axis label of the body-rate plot.
 pub const RATE_LABEL: &str = "body rate [deg/s]";
 
 /// Roll, pitch and yaw error of the flight software's target frame against the true
-/// attitude (`/fsw/attitude_error`, Sidi Eq. 7.2.13), linear and log of |error|.
+/// attitude (`/truth/attitude_error`, Sidi Eq. 7.2.13), linear and log of |error|, and
+/// the true attitude's Euler angles over the target's.
 ///
 /// # Errors
 /// A plotting failure.
@@ -25,6 +29,12 @@ pub fn attitude_error(title: &str, data: &RunData) -> Result<String, String> {
         &[
             Panel { y_label: ERROR_LABEL, series, log_abs: false, empty_note: note },
             Panel { y_label: ABS_ERROR_LABEL, series, log_abs: true, empty_note: note },
+            Panel {
+                y_label: ATTITUDE_LABEL,
+                series: &data.attitude_deg,
+                log_abs: false,
+                empty_note: "no attitude logged",
+            },
         ],
     )
 }

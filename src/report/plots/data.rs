@@ -4,6 +4,9 @@
 
 use std::collections::BTreeMap;
 
+use aocs_fsw::attitude::Quaternion;
+
+use crate::telemetry::channels::euler_321_deg;
 use crate::telemetry::messages::{self, Event};
 use crate::telemetry::reader::Log;
 
@@ -12,6 +15,11 @@ use crate::telemetry::reader::Log;
 pub struct Series {
     /// Legend text.
     pub name: String,
+    /// Its colour's index ([`super::chart::colour`]): the axis, or the wheel or thruster
+    /// index as the scenario numbers them, so it is the same in every plot and run.
+    pub colour: usize,
+    /// A reference the other curves should follow (a target), drawn beneath them.
+    pub reference: bool,
     /// Samples (time \[s\], value).
     pub points: Vec<(f64, f64)>,
 }
@@ -57,6 +65,10 @@ pub struct Marker {
 pub struct RunData {
     /// Roll, pitch, yaw of the true attitude error \[deg\] (`/truth/attitude_error`).
     pub attitude_error_deg: Vec<Series>,
+    /// The true attitude's roll, pitch, yaw (3-2-1 Euler angles from inertial) and,
+    /// as references, the target's \[deg\] (`/truth/attitude`,
+    /// `/truth/attitude_error`'s `target_q`).
+    pub attitude_deg: Vec<Series>,
     /// True body rate about x, y, z [deg/s] (`/truth/attitude`).
     pub body_rate_deg_s: Vec<Series>,
     /// Speed of each wheel \[rpm\] (`/wheels`).
@@ -80,7 +92,8 @@ pub struct RunData {
 /// as vectors grow (a wheel count never changes in a run, but nothing here relies on it).
 fn push_vector(series: &mut Vec<Series>, t: f64, values: &[f64], name: impl Fn(usize) -> String) {
     while series.len() < values.len() {
-        series.push(Series { name: name(series.len()), points: Vec::new() });
+        let i = series.len();
+        series.push(Series { name: name(i), colour: i, ..Series::default() });
     }
     for (s, v) in series.iter_mut().zip(values) {
         s.points.push((t, *v));
@@ -88,8 +101,11 @@ fn push_vector(series: &mut Vec<Series>, t: f64, values: &[f64], name: impl Fn(u
 }
 
 fn axis(i: usize) -> String {
-    ["x", "y", "z"].get(i).map_or_else(|| format!("axis {}", i + 1), |a| (*a).to_owned())
+    ["x", "y", "z"].get(i).map_or_else(|| format!("axis {i}"), |a| (*a).to_owned())
 }
+
+/// The attitude angles' names, in the order of the logged vectors.
+const EULER: [&str; 3] = ["roll", "pitch", "yaw"];
 
 impl RunData {
     /// Reads every message of an MCAP file.
@@ -106,24 +122,31 @@ impl RunData {
     /// A payload of the wrong shape.
     pub fn from_log(log: &Log) -> Result<Self, String> {
         let mut data = RunData { end_time: log.end_time, ..RunData::default() };
-        let names = ["roll", "pitch", "yaw"];
+        let euler = |i: usize| EULER.get(i).copied().unwrap_or("?").to_owned();
+        let mut target_deg = Vec::new();
         for (t, e) in log.get(messages::TRUTH_ATTITUDE_ERROR)? {
-            push_vector(&mut data.attitude_error_deg, t, &e.error_deg, |i| {
-                names.get(i).copied().unwrap_or("?").to_owned()
-            });
+            push_vector(&mut data.attitude_error_deg, t, &e.error_deg, euler);
+            if let Ok(q) = <[f64; 4]>::try_from(e.target_q.as_slice()) {
+                push_vector(&mut target_deg, t, &euler_321_deg(&Quaternion { q }), |i| format!("{} target", euler(i)));
+            }
         }
+        let mut attitude_deg = Vec::new();
         for (t, a) in log.get(messages::TRUTH_ATTITUDE)? {
             let rate: Vec<f64> = a.rate_rad_s.iter().map(|w| w.to_degrees()).collect();
             push_vector(&mut data.body_rate_deg_s, t, &rate, axis);
+            push_vector(&mut attitude_deg, t, &a.euler_deg, euler);
         }
-        let wheel = |i: usize| format!("wheel {}", i + 1);
+        // Targets first, so the attitude is drawn over them.
+        data.attitude_deg =
+            target_deg.into_iter().map(|s| Series { reference: true, ..s }).chain(attitude_deg).collect();
+        let wheel = |i: usize| format!("wheel {i}");
         for (t, w) in log.get(messages::WHEELS)? {
             push_vector(&mut data.wheel_speed_rpm, t, &w.speed_rpm, wheel);
             push_vector(&mut data.wheel_momentum_nms, t, &w.momentum_nms, wheel);
         }
         for (t, a) in log.get(messages::ACTUATORS_APPLIED)?.into_iter().filter(|(_, a)| a.interval_s > 0.0) {
             let duty: Vec<f64> = a.thruster_on_time_sum_s.iter().map(|on| 100.0 * on / a.interval_s).collect();
-            push_vector(&mut data.thruster_duty_percent, t, &duty, |i| format!("thruster {}", i + 1));
+            push_vector(&mut data.thruster_duty_percent, t, &duty, |i| format!("thruster {i}"));
         }
         for (t, c) in log.get(messages::FSW_COMMANDS)? {
             push_vector(&mut data.dipole_am2, t, &c.dipole_am2, axis);

@@ -11,6 +11,7 @@ pub mod attitude;
 pub mod chart;
 pub mod data;
 pub mod modes;
+pub mod pointing;
 pub mod wheels;
 
 use std::fmt;
@@ -18,20 +19,21 @@ use std::path::{Path, PathBuf};
 
 pub use data::RunData;
 
-/// One plot family: its file name and how it is drawn from the run's data and title.
-type Family = (&'static str, fn(&str, &RunData) -> Result<String, String>);
+/// One plot family: its file name and how it is drawn from the run's data and options.
+type Family = (&'static str, fn(&PlotOptions, &RunData) -> Result<String, String>);
 
-const FAMILIES: [Family; 6] = [
-    ("attitude_error.svg", attitude::attitude_error),
-    ("body_rate.svg", attitude::body_rate),
-    ("wheels.svg", wheels::wheels),
-    ("thrusters.svg", actuators::thrusters),
-    ("torquers.svg", actuators::torquers),
-    ("mode_timeline.svg", modes::timeline),
+const FAMILIES: [Family; 7] = [
+    ("attitude_error.svg", |o, d| attitude::attitude_error(&o.title, d)),
+    ("body_rate.svg", |o, d| attitude::body_rate(&o.title, d)),
+    ("wheels.svg", |o, d| wheels::wheels(&o.title, d)),
+    ("thrusters.svg", |o, d| actuators::thrusters(&o.title, d)),
+    ("torquers.svg", |o, d| actuators::torquers(&o.title, d)),
+    ("mode_timeline.svg", |o, d| modes::timeline(&o.title, d)),
+    ("pointing.svg", |o, d| pointing::pointing(&o.title, d, &o.pointing)),
 ];
 
 /// The files `--plots` writes, in the order written.
-pub fn files() -> [&'static str; 6] {
+pub fn files() -> [&'static str; 7] {
     FAMILIES.map(|(name, _)| name)
 }
 
@@ -57,6 +59,8 @@ impl std::error::Error for PlotError {}
 pub struct PlotOptions {
     /// Start of every title, naming the run (e.g. `leo_rw_slew (ci), seed 1`).
     pub title: String,
+    /// The pointing window and requirement of `pointing.svg`.
+    pub pointing: pointing::Pointing,
     /// Test hook: fail the first SVG write with an I/O error.
     pub fail_write: bool,
 }
@@ -65,8 +69,11 @@ pub struct PlotOptions {
 ///
 /// # Errors
 /// The file name of the plot that failed, and why.
-pub fn render_all(title: &str, data: &RunData) -> Result<Vec<(&'static str, String)>, (&'static str, String)> {
-    FAMILIES.iter().map(|(name, draw)| draw(title, data).map(|svg| (*name, svg)).map_err(|e| (*name, e))).collect()
+pub fn render_all(
+    options: &PlotOptions,
+    data: &RunData,
+) -> Result<Vec<(&'static str, String)>, (&'static str, String)> {
+    FAMILIES.iter().map(|(name, draw)| draw(options, data).map(|svg| (*name, svg)).map_err(|e| (*name, e))).collect()
 }
 
 fn write_svg(dir: &Path, name: &str, svg: &str, fail: bool) -> std::io::Result<()> {
@@ -85,7 +92,7 @@ pub fn write_all(mcap: &Path, dir: &Path, options: &PlotOptions) -> Result<Vec<P
     let fail = |path: &Path, message: String| PlotError { path: path.to_owned(), message };
     let bytes = std::fs::read(mcap).map_err(|e| fail(mcap, format!("cannot read for plots: {e}")))?;
     let data = RunData::from_mcap(&bytes).map_err(|e| fail(mcap, format!("cannot read for plots: {e}")))?;
-    let figures = render_all(&options.title, &data).map_err(|(name, e)| fail(&dir.join(name), e))?;
+    let figures = render_all(options, &data).map_err(|(name, e)| fail(&dir.join(name), e))?;
     let mut written = Vec::new();
     for (name, svg) in figures {
         let path = dir.join(name);

@@ -1,11 +1,12 @@
 //! The mode timeline: one band per flight-software mode (ordered by mode id, so the
-//! nominal sequence reads upwards), a bar where the mode was active, and vertical
-//! markers from `/fsw/events`: faults raised or injected (red), faults cleared (green),
-//! telecommands (grey).
+//! nominal sequence reads upwards), a bar where the mode was active in the mode id's
+//! fixed colour ([`colour`], the same in every run), and vertical markers from
+//! `/fsw/events`, each labelled with what happened: faults raised or injected (red),
+//! faults cleared (green), telecommands (grey).
 
 use plotters::prelude::*;
 
-use super::chart::{Area, TIME_LABEL, WIDTH, err, time_range};
+use super::chart::{Area, TimeAxis, WIDTH, builder, colour, err, legend, tick};
 use super::data::{MarkerKind, RunData};
 
 /// Value-axis label of the timeline.
@@ -13,6 +14,13 @@ pub const MODE_LABEL: &str = "flight-software mode";
 
 /// Height of the timeline figure \[px\].
 const HEIGHT: u32 = 420;
+
+/// Rows of marker labels under the top of the plot, so labels of close markers do not
+/// overlap; the k-th marker's label is on row k mod [`LABEL_ROWS`].
+const LABEL_ROWS: usize = 4;
+
+/// Marker-label height \[px\].
+const LABEL_SIZE: u32 = 12;
 
 /// The mode name at band `v` of the value axis, or nothing between bands.
 fn band_label(names: &[(i64, String)], v: f64) -> String {
@@ -40,22 +48,24 @@ pub fn timeline(title: &str, data: &RunData) -> Result<String, String> {
     Ok(svg)
 }
 
+/// The colour of mode `id`'s bars.
+pub fn mode_colour(id: i64) -> RGBColor {
+    colour(usize::try_from(id).unwrap_or(0))
+}
+
 fn draw(area: &Area<'_>, data: &RunData) -> Result<(), String> {
     let names = data.mode_names();
+    let time = TimeAxis::of(data.end_time);
     #[allow(clippy::cast_precision_loss)]
     let top = names.len().max(1) as f64 - 0.5;
-    let mut chart = ChartBuilder::on(area)
-        .margin(10)
-        .x_label_area_size(40)
-        .y_label_area_size(150)
-        .build_cartesian_2d(time_range(data.end_time), -0.5..top)
-        .map_err(err)?;
+    let mut chart = builder(area, 40, 150).build_cartesian_2d(time.range(data.end_time), -0.5..top).map_err(err)?;
     chart
         .configure_mesh()
         .disable_y_mesh()
         .y_labels(4 * names.len() + 4)
         .y_label_formatter(&|v| band_label(&names, *v))
-        .x_desc(TIME_LABEL)
+        .x_label_formatter(&tick)
+        .x_desc(time.label)
         .y_desc(MODE_LABEL)
         .draw()
         .map_err(err)?;
@@ -63,8 +73,8 @@ fn draw(area: &Area<'_>, data: &RunData) -> Result<(), String> {
     #[allow(clippy::cast_precision_loss)]
     let bars = data.mode_segments().into_iter().filter_map(|(t0, t1, id)| {
         band(id).map(|i| {
-            let colour = Palette99::pick(i).mix(0.6);
-            Rectangle::new([(t0, i as f64 - 0.35), (t1, i as f64 + 0.35)], colour.filled())
+            let corners = [(time.at(t0), i as f64 - 0.35), (time.at(t1), i as f64 + 0.35)];
+            Rectangle::new(corners, mode_colour(id).mix(0.6).filled())
         })
     });
     chart.draw_series(bars).map_err(err)?;
@@ -73,13 +83,13 @@ fn draw(area: &Area<'_>, data: &RunData) -> Result<(), String> {
         (MarkerKind::FaultCleared, "fault cleared", RGBColor(0, 150, 60)),
         (MarkerKind::Telecommand, "telecommand", RGBColor(110, 110, 110)),
     ];
-    let mut legend = false;
+    let mut any = false;
     for (kind, label, colour) in kinds {
-        let at: Vec<f64> = data.markers.iter().filter(|m| m.kind == kind).map(|m| m.time).collect();
+        let at: Vec<f64> = data.markers.iter().filter(|m| m.kind == kind).map(|m| time.at(m.time)).collect();
         if at.is_empty() {
             continue;
         }
-        legend = true;
+        any = true;
         let style = colour.stroke_width(1);
         chart
             .draw_series(at.into_iter().map(|t| PathElement::new(vec![(t, -0.5), (t, top)], style)))
@@ -87,16 +97,25 @@ fn draw(area: &Area<'_>, data: &RunData) -> Result<(), String> {
             .label(label)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2)));
     }
-    if legend {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
+    let mid = time.range(data.end_time).end / 2.0;
+    for (k, m) in data.markers.iter().enumerate() {
+        let t = time.at(m.time);
+        let label = EmptyElement::at((t, top)) + marker_label(&m.name, k, t > mid);
+        chart.draw_series(std::iter::once(label)).map_err(err)?;
     }
-    Ok(())
+    if any { legend(&mut chart, SeriesLabelPosition::LowerRight) } else { Ok(()) }
+}
+
+/// The label of the `k`-th marker, in pixels from the top of its line: `name` beside
+/// the line on the side with room (left of it in the plot's right half, so it stays in
+/// the figure), on row k mod [`LABEL_ROWS`].
+fn marker_label(name: &str, k: usize, right_half: bool) -> Text<'static, (i32, i32), String> {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let (h, dx) = if right_half { (HPos::Right, -3) } else { (HPos::Left, 3) };
+    #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
+    let dy = 2 + (k % LABEL_ROWS) as i32 * (LABEL_SIZE as i32 + 2);
+    let style = TextStyle::from(("sans-serif", LABEL_SIZE)).pos(Pos::new(h, VPos::Top));
+    Text::new(name.to_owned(), (dx, dy), style)
 }
 
 #[cfg(test)]
