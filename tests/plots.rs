@@ -446,16 +446,16 @@ fn every_thruster_has_its_own_colour_and_number_and_every_fault_marker_a_label()
     }
     // The injected stuck thruster and the flight software's detection, each labelled.
     let data = RunData::from_mcap(&std::fs::read(dir.join("run.mcap")).unwrap()).unwrap();
-    let faults: Vec<&str> = data
+    let faults: Vec<String> = data
         .markers
         .iter()
         .filter(|m| m.kind != plots::data::MarkerKind::Telecommand)
-        .map(|m| m.name.as_str())
+        .map(plots::data::Marker::label)
         .collect();
     assert!(faults.len() >= 2, "{faults:?}");
     let timeline = texts(&read(&dir, "mode_timeline.svg"));
     for name in &faults {
-        let labels = timeline.iter().filter(|t| t == name).count();
+        let labels = timeline.iter().filter(|t| *t == name).count();
         let markers = faults.iter().filter(|f| f == &name).count();
         assert!(labels >= markers, "{name}: {markers} markers, {labels} labels");
     }

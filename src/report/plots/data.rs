@@ -60,6 +60,24 @@ pub struct Marker {
     pub name: String,
 }
 
+/// Longest telecommand label \[characters\]; a longer command is labelled by its name
+/// alone (`PointAt`, not its quaternion).
+const LABEL_CHARS: usize = 24;
+
+impl Marker {
+    /// The marker's label: the fault, `… cleared`, or the command.
+    pub fn label(&self) -> String {
+        match self.kind {
+            MarkerKind::FaultRaised => self.name.clone(),
+            MarkerKind::FaultCleared => format!("{} cleared", self.name),
+            MarkerKind::Telecommand if self.name.chars().count() > LABEL_CHARS => {
+                self.name.split(['(', ' ']).next().unwrap_or_default().to_owned()
+            }
+            MarkerKind::Telecommand => self.name.clone(),
+        }
+    }
+}
+
 /// Everything the plots need from one run.
 #[derive(Debug, Clone, Default)]
 pub struct RunData {
@@ -245,6 +263,15 @@ mod tests {
         // The envelope survives: the sine's extremes are within one bucket's slope of ±1.
         let max = thin.iter().filter(|p| p.1 < 2.0).map(|p| p.1).fold(f64::MIN, f64::max);
         assert!((max - 1.0).abs() < 1e-3, "{max}");
+    }
+
+    #[test]
+    fn markers_are_labelled_by_what_happened() {
+        let marker = |kind, name: &str| Marker { time: 0.0, kind, name: name.into() }.label();
+        assert_eq!(marker(MarkerKind::FaultRaised, "wheel_failure"), "wheel_failure");
+        assert_eq!(marker(MarkerKind::FaultCleared, "star_tracker_invalid"), "star_tracker_invalid cleared");
+        assert_eq!(marker(MarkerKind::Telecommand, "GoToMode(Slew)"), "GoToMode(Slew)");
+        assert_eq!(marker(MarkerKind::Telecommand, "PointAt(Quaternion { q: [0.1, 0.2, 0.3, 0.9] })"), "PointAt");
     }
 
     #[test]

@@ -100,7 +100,7 @@ fn draw(area: &Area<'_>, data: &RunData) -> Result<(), String> {
     let mid = time.range(data.end_time).end / 2.0;
     for (k, m) in data.markers.iter().enumerate() {
         let t = time.at(m.time);
-        let label = EmptyElement::at((t, top)) + marker_label(&m.name, k, t > mid);
+        let label = EmptyElement::at((t, top)) + marker_label(m.label(), k, t > mid);
         chart.draw_series(std::iter::once(label)).map_err(err)?;
     }
     if any { legend(&mut chart, SeriesLabelPosition::LowerRight) } else { Ok(()) }
@@ -109,13 +109,13 @@ fn draw(area: &Area<'_>, data: &RunData) -> Result<(), String> {
 /// The label of the `k`-th marker, in pixels from the top of its line: `name` beside
 /// the line on the side with room (left of it in the plot's right half, so it stays in
 /// the figure), on row k mod [`LABEL_ROWS`].
-fn marker_label(name: &str, k: usize, right_half: bool) -> Text<'static, (i32, i32), String> {
+fn marker_label(name: String, k: usize, right_half: bool) -> Text<'static, (i32, i32), String> {
     use plotters::style::text_anchor::{HPos, Pos, VPos};
     let (h, dx) = if right_half { (HPos::Right, -3) } else { (HPos::Left, 3) };
     #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
     let dy = 2 + (k % LABEL_ROWS) as i32 * (LABEL_SIZE as i32 + 2);
     let style = TextStyle::from(("sans-serif", LABEL_SIZE)).pos(Pos::new(h, VPos::Top));
-    Text::new(name.to_owned(), (dx, dy), style)
+    Text::new(name, (dx, dy), style)
 }
 
 #[cfg(test)]
