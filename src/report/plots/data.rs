@@ -60,9 +60,9 @@ pub struct Marker {
     pub name: String,
 }
 
-/// Longest telecommand label \[characters\]; a longer command is labelled by its name
-/// alone (`PointAt`, not its quaternion).
-const LABEL_CHARS: usize = 24;
+/// Longest telecommand label \[characters\] (`GoToMode(GeoEarthAcquisition)` fits); a
+/// longer command is labelled by its name alone (`PointAt`, not its quaternion).
+const LABEL_CHARS: usize = 32;
 
 impl Marker {
     /// The marker's label: the fault, `… cleared`, or the command.
@@ -270,7 +270,7 @@ mod tests {
         let marker = |kind, name: &str| Marker { time: 0.0, kind, name: name.into() }.label();
         assert_eq!(marker(MarkerKind::FaultRaised, "wheel_failure"), "wheel_failure");
         assert_eq!(marker(MarkerKind::FaultCleared, "star_tracker_invalid"), "star_tracker_invalid cleared");
-        assert_eq!(marker(MarkerKind::Telecommand, "GoToMode(Slew)"), "GoToMode(Slew)");
+        assert_eq!(marker(MarkerKind::Telecommand, "GoToMode(GyroCalibration)"), "GoToMode(GyroCalibration)");
         assert_eq!(marker(MarkerKind::Telecommand, "PointAt(Quaternion { q: [0.1, 0.2, 0.3, 0.9] })"), "PointAt");
     }
 
