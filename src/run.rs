@@ -14,11 +14,12 @@ use crate::closed_loop::{Harness, SimulationError};
 use crate::interrupt::{Interrupt, Signal};
 use crate::output::{self, MCAP_FILE, RESOLVED_FILE, SUMMARY_FILE};
 use crate::progress::Progress;
+use crate::report::plots::pointing::Pointing;
 use crate::report::plots::{self, PlotOptions};
 use crate::report::record::Record;
 use crate::report::results;
 use crate::report::summary::{self, ExitReason, RunId};
-use crate::resolve::{Resolved, RunSpec};
+use crate::resolve::{Criteria, Resolved, RunSpec};
 use crate::telemetry::sink::LogFile;
 use crate::telemetry::{Logger, McapLog, RunInfo, TelemetryError};
 
@@ -228,12 +229,22 @@ pub fn prepare_dir(dir: &Path, scenario_file: &Path, force: bool) -> Result<(), 
     output::remove_entries(dir, &names).map_err(|e| (Exit::Runtime, format!("cannot clear the output directory: {e}")))
 }
 
-/// Writes the plots of the finished log `mcap_path` into `dir` and returns their paths;
-/// `None` after reporting a failure on stderr, naming the file.
-fn write_plots(id: &RunId<'_>, options: &RunOptions, mcap_path: &Path, dir: &Path) -> Option<Vec<PathBuf>> {
+/// Writes the plots of the finished log `mcap_path` into `dir` (the pointing plot against
+/// `criteria`) and returns their paths; `None` after reporting a failure on stderr, naming
+/// the file.
+fn write_plots(
+    id: &RunId<'_>,
+    criteria: &Criteria,
+    options: &RunOptions,
+    mcap_path: &Path,
+    dir: &Path,
+) -> Option<Vec<PathBuf>> {
     let ci = if id.ci { " (ci)" } else { "" };
-    let plot_options =
-        PlotOptions { title: format!("{}{ci}, seed {}", id.scenario, id.seed), fail_write: options.fail_plot_write };
+    let plot_options = PlotOptions {
+        title: format!("{}{ci}, seed {}", id.scenario, id.seed),
+        pointing: Pointing::of(criteria),
+        fail_write: options.fail_plot_write,
+    };
     match plots::write_all(mcap_path, dir, &plot_options) {
         Ok(files) => Some(files),
         Err(e) => {
@@ -328,7 +339,7 @@ pub fn execute_on(spec: &RunSpec, h: &mut Harness, options: &RunOptions, dir: &P
         return Exit::Runtime;
     }
     if options.plots {
-        match write_plots(&id, options, &mcap_path, dir) {
+        match write_plots(&id, criteria, options, &mcap_path, dir) {
             Some(plots) => files.extend(plots),
             None => code = Exit::Runtime,
         }

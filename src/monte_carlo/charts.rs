@@ -50,7 +50,7 @@ pub fn histogram(values: &[f64], range: &Range<f64>, bins: usize) -> Vec<usize> 
 /// A range holding `values` and `also` (the limit), 5 % margin, never empty.
 fn range_with(values: &[f64], also: Option<f64>) -> Range<f64> {
     let points = values.iter().chain(also.as_ref()).map(|v| (0.0, *v)).collect();
-    linear_range(&[Series { name: String::new(), points }])
+    linear_range(&[Series { points, ..Series::default() }])
 }
 
 /// The chart type every report chart draws on.
