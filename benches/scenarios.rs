@@ -20,7 +20,7 @@ const LOGGING: [(&str, f64); 3] = [("no_log", 0.0), ("log_1hz", 1.0), ("log_10hz
 
 fn run_once(scenario: &Scenario, overrides: &Overrides, options: &RunOptions, dir: &Path) {
     // As `aocs run --force`: the previous iteration's outputs go first.
-    run::prepare_dir(dir, Path::new(&scenario.file), true).unwrap();
+    run::prepare_dir(dir, Some(Path::new(&scenario.file)), true).unwrap();
     let exit = run::execute(resolve(scenario, overrides).unwrap(), options, dir, &Interrupt::default());
     assert!(matches!(exit, Exit::Pass | Exit::Fail), "{exit:?}");
 }

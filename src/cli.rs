@@ -13,6 +13,7 @@ use crate::interrupt::Interrupt;
 use crate::resolve::{self, Overrides};
 use crate::run::{self, Exit, RunOptions};
 use crate::scenario::{self, Scenario, ScenarioError, Setting};
+use crate::shipped::{self, Source};
 
 /// Attitude and orbit control scenarios: run, check and list them.
 #[derive(Debug, Parser)]
@@ -45,11 +46,12 @@ pub enum Command {
         #[arg(required = true)]
         scenarios: Vec<PathBuf>,
     },
-    /// List the shipped scenarios in configs/ with their descriptions.
+    /// List the shipped scenarios with their descriptions: those in configs/ when the
+    /// working directory has it, else the copies built into aocs (<shipped>/NAME.toml).
     List {
-        /// Directory to list.
-        #[arg(long, default_value = crate::shipped::DIR)]
-        dir: PathBuf,
+        /// Directory to list instead.
+        #[arg(long)]
+        dir: Option<PathBuf>,
     },
     /// Print the reference of every scenario key (type, unit, default, range, meaning).
     Schema {
@@ -170,13 +172,32 @@ fn parse_size(text: &str) -> Result<u64, String> {
     n.checked_mul(1 << shift).ok_or_else(|| format!("{text} is too large"))
 }
 
+/// Parses `args` (the program name first) and runs them: the `aocs` binary, and
+/// `aocs._aocs.cli_main` of the Python package (one parser for both). Returns the exit
+/// code; `--help`, `--version` and a usage error print as clap does (stdout for the
+/// first two, exit 0; stderr, exit 2).
+pub fn main_from<I, T>(args: I) -> u8
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    match Cli::try_parse_from(args) {
+        Ok(cli) => main(cli).code(),
+        Err(e) => {
+            // Printing fails only on a closed stream, where nothing can be told anyway.
+            let _ = e.print();
+            u8::try_from(e.exit_code()).unwrap_or(Exit::BadInput.code())
+        }
+    }
+}
+
 /// Runs the command line and returns the exit code.
 pub fn main(cli: Cli) -> Exit {
     match cli.command {
         Command::Run(args) => run_command(&args),
         Command::Mc(args) => mc_command(&args),
         Command::Check { scenarios } => check(&scenarios),
-        Command::List { dir } => list(&dir),
+        Command::List { dir } => list(dir.as_deref()),
         Command::Schema { json } => {
             let text = if json { scenario::schema::json_text() } else { scenario::schema::reference() };
             written(crate::console::out(format_args!("{text}")), Exit::Pass)
@@ -184,9 +205,9 @@ pub fn main(cli: Cli) -> Exit {
     }
 }
 
-/// Loads `file` and resolves every variant of it: what `aocs check` accepts.
-fn load_checked(file: &Path) -> Result<Scenario, ScenarioError> {
-    let s = scenario::load(file)?;
+/// Loads `source` and resolves every variant of it: what `aocs check` accepts.
+fn load_checked(source: &Source) -> Result<Scenario, ScenarioError> {
+    let s = source.load_with(&[])?;
     resolve::check(&s)?;
     Ok(s)
 }
@@ -194,7 +215,7 @@ fn load_checked(file: &Path) -> Result<Scenario, ScenarioError> {
 fn check(files: &[PathBuf]) -> Exit {
     let mut exit = Exit::Pass;
     for file in files {
-        match load_checked(file) {
+        match load_checked(&Source::File(file.clone())) {
             Ok(_) => {
                 if let Err(e) = crate::out!("{}: ok", file.display()) {
                     return written(Err(e), exit);
@@ -209,19 +230,19 @@ fn check(files: &[PathBuf]) -> Exit {
     exit
 }
 
-fn list(dir: &Path) -> Exit {
-    let files = match crate::shipped::files(dir) {
-        Ok(files) => files,
+fn list(dir: Option<&Path>) -> Exit {
+    let sources = match shipped::sources(dir) {
+        Ok(sources) => sources,
         Err(e) => {
-            crate::err!("aocs: {}: {e}", dir.display());
+            crate::err!("aocs: {}: {e}", dir.unwrap_or(Path::new(shipped::DIR)).display());
             return Exit::BadInput;
         }
     };
     let mut exit = Exit::Pass;
-    for file in files {
-        match load_checked(&file) {
+    for source in sources {
+        match load_checked(&source) {
             Ok(s) => {
-                if let Err(e) = crate::out!("{:<28} {}", file.display(), s.edge.description) {
+                if let Err(e) = crate::out!("{:<28} {}", source.label(), s.edge.description) {
                     return written(Err(e), exit);
                 }
             }
@@ -234,18 +255,18 @@ fn list(dir: &Path) -> Exit {
     exit
 }
 
-/// The scenario `arg` names with `settings` applied ([`crate::shipped::find`]).
-fn load_named(arg: &Path, settings: &[Setting]) -> Result<(PathBuf, Scenario), String> {
-    let file = crate::shipped::find(arg).map_err(|e| format!("aocs: {e}"))?;
-    let scenario = scenario::load_with(&file, settings).map_err(|e| e.to_string())?;
-    Ok((file, scenario))
+/// The scenario `arg` names with `settings` applied ([`shipped::find`]).
+fn load_named(arg: &Path, settings: &[Setting]) -> Result<(Source, Scenario), String> {
+    let source = shipped::find(arg).map_err(|e| format!("aocs: {e}"))?;
+    let scenario = source.load_with(settings).map_err(|e| e.to_string())?;
+    Ok((source, scenario))
 }
 
 fn run_command(args: &RunArgs) -> Exit {
     let overrides = Overrides { ci: args.ci, duration: args.duration, seed: args.seed };
     let loaded = load_named(&args.scenario, &args.set)
         .and_then(|(file, s)| resolve::resolve(&s, &overrides).map(|r| (file, r)).map_err(|e| e.to_string()));
-    let (file, resolved) = match loaded {
+    let (source, resolved) = match loaded {
         Ok(r) => r,
         Err(e) => {
             crate::err!("{e}");
@@ -271,7 +292,7 @@ fn run_command(args: &RunArgs) -> Exit {
         crate::err!("{}: {message}", resolved.spec.file);
         return Exit::BadInput;
     }
-    if let Err((code, message)) = run::prepare_dir(&dir, &file, args.force) {
+    if let Err((code, message)) = run::prepare_dir(&dir, source.file(), args.force) {
         crate::err!("aocs: {message}");
         return code;
     }
@@ -280,7 +301,7 @@ fn run_command(args: &RunArgs) -> Exit {
 }
 
 fn mc_command(args: &McArgs) -> Exit {
-    let (file, scenario) = match load_named(&args.scenario, &args.set) {
+    let (source, scenario) = match load_named(&args.scenario, &args.set) {
         Ok(loaded) => loaded,
         Err(e) => {
             crate::err!("{e}");
@@ -314,7 +335,7 @@ fn mc_command(args: &McArgs) -> Exit {
             crate::err!("aocs: {}: no runs.csv to resume", dir.display());
             return Exit::BadInput;
         }
-    } else if let Err((code, message)) = run::prepare_dir(&dir, &file, args.force) {
+    } else if let Err((code, message)) = run::prepare_dir(&dir, source.file(), args.force) {
         crate::err!("aocs: {message}");
         return code;
     }

@@ -204,12 +204,13 @@ pub fn check_room(rates: &crate::resolve::Rates, dir: &Path, max_output: u64) ->
 
 /// Creates the output directory: an existing one is an error unless `force`; with
 /// `force`, the runner's own files in it ([`output::runner_files`]) are removed first,
-/// and nothing else.
+/// and nothing else. `scenario_file` is the scenario's file, if it has one (a runner's
+/// file must not replace it).
 ///
 /// # Errors
 /// A message for the user (exit 2 for an existing directory or one that holds the
 /// scenario under a runner's name, 3 for an I/O error).
-pub fn prepare_dir(dir: &Path, scenario_file: &Path, force: bool) -> Result<(), (Exit, String)> {
+pub fn prepare_dir(dir: &Path, scenario_file: Option<&Path>, force: bool) -> Result<(), (Exit, String)> {
     if dir.symlink_metadata().is_ok() && !force {
         return Err((
             Exit::BadInput,
@@ -218,7 +219,7 @@ pub fn prepare_dir(dir: &Path, scenario_file: &Path, force: bool) -> Result<(), 
     }
     std::fs::create_dir_all(dir).map_err(|e| (Exit::Runtime, format!("{}: cannot create: {e}", dir.display())))?;
     let names = output::runner_files();
-    let scenario = scenario_file.canonicalize().ok();
+    let scenario = scenario_file.and_then(|f| f.canonicalize().ok());
     for name in &names {
         let target = dir.join(name);
         if scenario.is_some() && target.canonicalize().ok() == scenario {

@@ -242,3 +242,37 @@ fn a_misspelt_scenario_name_lists_the_shipped_ones() {
         }
     }
 }
+
+/// `aocs ARGS` in `dir`, without a terminal.
+fn aocs_in(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_aocs")).current_dir(dir).args(args).output().unwrap()
+}
+
+#[test]
+fn outside_the_repository_the_shipped_scenarios_come_from_the_program() {
+    let empty = out_dir("empty-cwd");
+    std::fs::create_dir_all(&empty).unwrap();
+    let out = aocs_in(&empty, &["list"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let listed = text(&out.stdout);
+    let files = aocs::shipped::files(&root().join("configs")).unwrap();
+    assert_eq!(listed.lines().count(), files.len(), "{listed}");
+    for file in &files {
+        let name = file.file_stem().unwrap().to_str().unwrap();
+        assert!(listed.lines().any(|l| l.starts_with(&format!("<shipped>/{name}.toml "))), "{name}: {listed}");
+    }
+    let out = aocs_in(&empty, &["run", "leo_rw_slew", "--ci", "--quiet", "-o", "out"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    // The same run as from the repository's configs/, but for the name of its source.
+    let repo = out_dir("repo-cwd");
+    let out = aocs(&["run", "leo_rw_slew", "--ci", "--quiet", "-o", repo.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert_eq!(summary(&empty.join("out")), summary(&repo));
+    let mcap = std::fs::read(empty.join("out/run.mcap")).unwrap();
+    let name = b"<shipped>/leo_rw_slew.toml";
+    assert!(mcap.windows(name.len()).any(|w| w == name), "the log does not name <shipped>/leo_rw_slew.toml");
+    // A scenario error in an embedded one names it so.
+    let out = aocs_in(&empty, &["run", "leo_rw_slew", "--set", "sim.bogus=1", "-o", "bad"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).starts_with("<shipped>/leo_rw_slew.toml: --set sim.bogus=1: sim.bogus"));
+}

@@ -13,7 +13,7 @@ fn a_run_constructs_the_flight_software_once() {
     let before = fsw_constructions();
     let scenario = aocs::scenario::load(&path).unwrap();
     let resolved = resolve(&scenario, &Overrides { ci: true, ..Overrides::default() }).unwrap();
-    run::prepare_dir(&dir, &path, true).unwrap();
+    run::prepare_dir(&dir, Some(&path), true).unwrap();
     let options = RunOptions { quiet: true, ..RunOptions::default() };
     assert_eq!(run::execute(resolved, &options, &dir, &Interrupt::default()), Exit::Pass);
     std::fs::remove_dir_all(&dir).ok();

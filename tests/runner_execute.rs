@@ -47,7 +47,7 @@ fn tmp(name: &str) -> PathBuf {
 }
 
 fn execute(dir: &Path, options: &RunOptions, limit_deg_s: f64) -> Exit {
-    run::prepare_dir(dir, std::path::Path::new("coast.toml"), options.force).unwrap();
+    run::prepare_dir(dir, Some(std::path::Path::new("coast.toml")), options.force).unwrap();
     run::execute(scenario(limit_deg_s), options, dir, &Interrupt::default())
 }
 
@@ -98,7 +98,7 @@ fn interrupted_run_exits_130_with_a_readable_log_and_incomplete_summary() {
 #[test]
 fn interrupt_flag_stops_the_run() {
     let dir = tmp("flag");
-    run::prepare_dir(&dir, std::path::Path::new("coast.toml"), false).unwrap();
+    run::prepare_dir(&dir, Some(std::path::Path::new("coast.toml")), false).unwrap();
     let flag = Interrupt::default();
     flag.raise();
     let options = RunOptions { quiet: true, ..RunOptions::default() };
@@ -123,10 +123,10 @@ fn existing_output_directory_needs_force() {
     let dir = tmp("force");
     let options = RunOptions { quiet: true, ..RunOptions::default() };
     assert_eq!(execute(&dir, &options, 1.0), Exit::Pass);
-    let err = run::prepare_dir(&dir, std::path::Path::new("coast.toml"), false).unwrap_err();
+    let err = run::prepare_dir(&dir, Some(std::path::Path::new("coast.toml")), false).unwrap_err();
     assert_eq!(err.0, Exit::BadInput);
     assert!(err.1.contains("use --force"), "{}", err.1);
-    assert!(run::prepare_dir(&dir, std::path::Path::new("coast.toml"), true).is_ok());
+    assert!(run::prepare_dir(&dir, Some(std::path::Path::new("coast.toml")), true).is_ok());
 }
 
 #[test]

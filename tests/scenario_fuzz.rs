@@ -104,7 +104,7 @@ fn check(file: &str, text: &str) -> Result<(), TestCaseError> {
                     let thread =
                         format!("{:?}", std::thread::current().id()).replace(|c: char| !c.is_ascii_alphanumeric(), "");
                     let dir = std::env::temp_dir().join(format!("aocs-fuzz-{}-{thread}", std::process::id()));
-                    run::prepare_dir(&dir, Path::new(file), true).unwrap();
+                    run::prepare_dir(&dir, Some(Path::new(file)), true).unwrap();
                     let exit = run::execute(r, &options, &dir, &Interrupt::default());
                     prop_assert!(exit != run::Exit::BadInput, "a resolved scenario is never bad input");
                 }
