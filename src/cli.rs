@@ -257,7 +257,7 @@ fn list(dir: Option<&Path>) -> Exit {
 
 /// The scenario `arg` names with `settings` applied ([`shipped::find`]).
 fn load_named(arg: &Path, settings: &[Setting]) -> Result<(Source, Scenario), String> {
-    let source = shipped::find(arg).map_err(|e| format!("aocs: {e}"))?;
+    let source = shipped::find(arg).map_err(|e| format!("aocs: {}: {e}", arg.display()))?;
     let scenario = source.load_with(settings).map_err(|e| e.to_string())?;
     Ok((source, scenario))
 }

@@ -113,7 +113,8 @@ pub fn sources(dir: Option<&Path>) -> std::io::Result<Vec<Source>> {
 /// scenario `arg`.
 ///
 /// # Errors
-/// A bare name that is neither a file nor a shipped scenario, with the shipped names.
+/// A bare name that is neither a file nor a shipped scenario: the message (without
+/// `arg`), with the shipped names.
 pub fn find(arg: &Path) -> Result<Source, String> {
     if arg.symlink_metadata().is_ok() || !is_name(arg) {
         return Ok(Source::File(arg.to_owned()));
@@ -121,11 +122,7 @@ pub fn find(arg: &Path) -> Result<Source, String> {
     if let Some(source) = arg.to_str().and_then(shipped) {
         return Ok(source);
     }
-    Err(format!(
-        "{}: no such file, nor a shipped scenario of that name (shipped: {})",
-        arg.display(),
-        names().join(", ")
-    ))
+    Err(format!("no such file, nor a shipped scenario of that name (shipped: {})", names().join(", ")))
 }
 
 /// The shipped scenario `name`: `configs/<name>.toml` if the working directory has

@@ -19,6 +19,7 @@ pub mod pwpf;
 pub mod run;
 pub mod scenario;
 pub mod sensor_frame;
+pub mod shipped;
 pub mod slew;
 pub mod strict;
 pub mod whecon;
@@ -53,5 +54,8 @@ fn _aocs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<run::Run>()?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(run::read_mcap, m)?)?;
+    m.add_function(wrap_pyfunction!(shipped::scenarios, m)?)?;
+    m.add_function(wrap_pyfunction!(shipped::scenario_path, m)?)?;
+    m.add_function(wrap_pyfunction!(shipped::cli_main, m)?)?;
     Ok(())
 }

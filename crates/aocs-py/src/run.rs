@@ -229,7 +229,8 @@ fn run_interruptibly<T: Send>(py: Python<'_>, work: impl FnOnce(&Interrupt) -> T
     })
 }
 
-/// `scenario` as an `aocs.Scenario`: itself, or loaded from a path or TOML text.
+/// `scenario` as an `aocs.Scenario`: itself, or loaded from a path, a shipped name or
+/// TOML text.
 ///
 /// # Errors
 /// `aocs.ScenarioError` from [`load_scenario`].
@@ -242,7 +243,8 @@ pub fn scenario_of(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<Py<S
 
 /// Runs a scenario closed loop, as ``aocs run`` does, without holding the GIL.
 ///
-/// ``scenario`` is an :class:`aocs.Scenario`, a path or TOML text; ``overrides`` maps
+/// ``scenario`` is an :class:`aocs.Scenario`, a path, the name of a shipped scenario
+/// (``"leo_rw_slew"``, :func:`aocs.scenarios`) or TOML text; ``overrides`` maps
 /// dotted keys to values (:meth:`Scenario.with_overrides`); ``seed``, ``ci`` and
 /// ``duration`` \[s\] are the CLI's ``--seed``, ``--ci`` and ``--duration``; ``mcap`` is a
 /// path to keep the MCAP log at. Returns a :class:`Run`. Raises ``aocs.ScenarioError`` for

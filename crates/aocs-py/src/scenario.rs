@@ -47,8 +47,10 @@ pub struct Scenario {
     pub inner: RustScenario,
 }
 
-/// Loads and validates a scenario from a path, or from TOML text (a string with a
-/// newline). Raises ``aocs.ScenarioError`` with the CLI's ``file:line:col`` message.
+/// Loads and validates a scenario from a path, the name of a shipped one
+/// (``"leo_rw_slew"``, :func:`scenarios`; found as ``aocs run NAME`` finds it), or TOML
+/// text (a string with a newline). Raises ``aocs.ScenarioError`` with the CLI's
+/// ``file:line:col`` message.
 #[pyfunction]
 pub fn load_scenario(py: Python<'_>, path_or_toml_text: &Bound<'_, PyAny>) -> PyResult<Scenario> {
     let text_or_path: std::path::PathBuf = path_or_toml_text
@@ -57,7 +59,10 @@ pub fn load_scenario(py: Python<'_>, path_or_toml_text: &Bound<'_, PyAny>) -> Py
     let as_text = text_or_path.to_str().filter(|s| s.contains('\n'));
     let loaded = match as_text {
         Some(text) => scenario::parse("<string>", text),
-        None => scenario::load(&text_or_path),
+        None => match aocs::shipped::find(&text_or_path) {
+            Ok(source) => source.load_with(&[]),
+            Err(message) => Err(RustError::file(&text_or_path.display().to_string(), message)),
+        },
     };
     checked(loaded).map(|inner| Scenario { inner }).map_err(|e| scenario_error(py, &e))
 }

@@ -2,7 +2,9 @@
 
 The engine is Rust (the ``aocs-fsw`` and ``aocs-plant`` crates); this package is its
 Python face, built with pyo3 and maturin: scenario runs (:func:`run`,
-:func:`read_mcap`, :func:`load_scenario`), the flight software (:class:`Fsw`) and the
+:func:`read_mcap`, :func:`load_scenario`), the shipped scenarios (:func:`scenarios`,
+:func:`scenario_path`), the ``aocs`` command line (:func:`cli_main`; the ``aocs``
+console script and ``python -m aocs``), the flight software (:class:`Fsw`) and the
 plant (:class:`Plant`) stepped from Python, the attitude laws (:class:`QuaternionPd`, ...),
 the time-optimal slew (:class:`TimeOptimalSlew`), the momentum-bias law (:class:`Whecon`),
 the actuator commanding (:class:`Pwpf`, :class:`WheelDistribution`) and the gain design
@@ -34,11 +36,14 @@ from aocs._aocs import (
     WheelDistribution,
     Whecon,
     __version__,
+    cli_main,
     load_scenario,
     loop_shape,
     pd_gains,
     read_mcap,
     run,
+    scenario_path,
+    scenarios,
 )
 
 __all__ = [
@@ -60,9 +65,12 @@ __all__ = [
     "WheelDistribution",
     "Whecon",
     "__version__",
+    "cli_main",
     "load_scenario",
     "loop_shape",
     "pd_gains",
     "read_mcap",
     "run",
+    "scenario_path",
+    "scenarios",
 ]

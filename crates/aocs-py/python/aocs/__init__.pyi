@@ -6,6 +6,7 @@ their name carries a unit suffix; mode names are snake_case.
 """
 
 import os
+import pathlib
 from typing import Any, Literal, Mapping, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
@@ -457,7 +458,8 @@ class Scenario:
 PathLike = Union[str, "os.PathLike[str]"]
 
 def load_scenario(path_or_toml_text: PathLike) -> Scenario:
-    """Loads and validates a scenario from a path or TOML text (a string with a newline)."""
+    """Loads and validates a scenario from a path, a shipped scenario's name or TOML text
+    (a string with a newline)."""
 
 class Run:
     """Time histories (one row per log sample) and the summary of a run."""
@@ -500,3 +502,14 @@ def run(
 
 def read_mcap(path: PathLike) -> Run:
     """The arrays of a run from its MCAP file (and the summary.json beside it, if any)."""
+
+def scenarios() -> list[str]:
+    """The names of the shipped scenarios, sorted (``aocs run NAME``, :func:`scenario_path`)."""
+
+def scenario_path(name: str) -> pathlib.Path:
+    """A file of the shipped scenario ``name``: ``configs/<name>.toml`` of the working
+    directory, else the built-in copy written once to ``$XDG_CACHE_HOME/aocs/<version>/``
+    (else ``~/.cache/aocs/<version>/``)."""
+
+def cli_main(argv: Sequence[str]) -> int:
+    """Runs the ``aocs`` command line on ``argv`` (program name first); returns the exit code."""
