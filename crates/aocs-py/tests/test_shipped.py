@@ -1,11 +1,15 @@
 """The shipped scenarios and the command line from the package: aocs.scenarios() names
 the files of configs/, aocs.scenario_path() gives them outside the repository from the
 copy built in (written once to the cache), aocs.run() and aocs.load_scenario() take a
-name, and aocs.cli_main() / python -m aocs are the binary's own command line."""
+name, and aocs.cli_main() / python -m aocs are the binary's own command line (help,
+usage errors, exit codes, Ctrl-C)."""
 
+import json
 import os
+import signal
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -99,3 +103,25 @@ def test_python_m_aocs_runs_a_shipped_scenario_outside_the_repository(elsewhere)
     assert (elsewhere / "work" / "out" / "summary.json").is_file()
     bad = subprocess.run([sys.executable, "-m", "aocs", "run"], capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "Usage: aocs run" in bad.stderr
+
+
+def test_ctrl_c_stops_the_command_as_it_stops_the_binary(elsewhere):
+    """SIGINT reaches the runner's handler, not Python's: the files are finished and the
+    exit code is 130, with no KeyboardInterrupt."""
+    out = elsewhere / "work" / "out"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "aocs", "run", "geo_mission", "--quiet", "-o", str(out)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 60
+    while not (out / "run.mcap").exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGINT)
+    _, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 130, stderr
+    assert "KeyboardInterrupt" not in stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] is False and summary["exit_reason"] == "interrupted"
