@@ -132,7 +132,7 @@ fn both_keys_at_once_are_rejected_at_the_euler_angles() {
 fn summary(name: &str, attitude: &str) -> serde_json::Map<String, serde_json::Value> {
     let dir = std::env::temp_dir().join(format!("aocs-attitude-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    run::prepare_dir(&dir, std::path::Path::new("attitude.toml"), false).unwrap();
+    run::prepare_dir(&dir, Some(std::path::Path::new("attitude.toml")), false).unwrap();
     let options = RunOptions { quiet: true, ..RunOptions::default() };
     assert_eq!(run::execute(resolved(attitude).unwrap(), &options, &dir, &Interrupt::default()), Exit::Pass);
     let s = serde_json::from_slice(&std::fs::read(dir.join(aocs::output::SUMMARY_FILE)).unwrap()).unwrap();
