@@ -5,10 +5,10 @@
 //! peak and RMS pointing error per axis after `pointing_after_s`, and the time in `slew`.
 //!
 //! The `gyroless` source flies the profiled slew (0.8 °/s, inside the star tracker's
-//! 1 °/s tracking): the acquisition that first enters `fine_pointing` from sun
-//! acquisition is not profiled and outruns the tracker, which a source without a gyro
-//! cannot fly (it coasts until the tracker is back). Its hold on the tracker alone, gyro
-//! removed, is the last test here.
+//! 1 °/s tracking), and, with the gyro removed, the whole `[ci]` acquisition from the
+//! tumble: above the tracker's limit its rate comes from the magnetometer's and the sun's
+//! directions (`estimation::VectorRateEstimator`), then from the tracker (Sidi §7.2.6).
+//! Its hold on the tracker alone, gyro removed, is the last test here.
 //!
 //! The `direct` source flies the gyro as measured, bias included: its pointing carries
 //! the PD law's steady error to a rate offset `b`, `(K_d/K) b = (2ζ/ω_n) b`
@@ -58,6 +58,8 @@ fn variant(modes: &[&str], keys: &[(&str, &str)], edit: impl Fn(&mut Table)) -> 
 struct Flown {
     summary: serde_json::Map<String, Value>,
     rms: [f64; 3],
+    /// Each mode entered and when \[s\].
+    entered: Vec<(&'static str, f64)>,
 }
 
 fn fly(text: &str, ci: bool) -> Flown {
@@ -68,8 +70,13 @@ fn fly(text: &str, ci: bool) -> Flown {
     let mut h = Harness::new(resolved).unwrap();
     let mut record = Record::new(criteria.settle, criteria.pointing_after, h.hardware().thrusters.len());
     let (mut sq, mut n) = ([0.0; 3], 0.0);
+    let mut entered: Vec<(&'static str, f64)> = Vec::new();
     while !h.finished() {
         observed_step(&mut h, &mut record, None).unwrap();
+        let mode = h.last_output().telemetry.mode.name();
+        if entered.last().is_none_or(|(m, _)| *m != mode) {
+            entered.push((mode, h.time()));
+        }
         if h.time() >= criteria.pointing_after {
             let e = h.truth_error();
             for (s, x) in sq.iter_mut().zip(e.iter()) {
@@ -80,7 +87,7 @@ fn fly(text: &str, ci: bool) -> Flown {
     }
     let id = RunId { scenario: &spec.name, seed: spec.seed, ci, duration: spec.duration };
     let summary = build(&id, &record, &criteria, &ExitReason::Completed);
-    Flown { summary, rms: sq.map(|s| (s / n).sqrt() / DEG) }
+    Flown { summary, rms: sq.map(|s| (s / n).sqrt() / DEG), entered }
 }
 
 fn axes(s: &serde_json::Map<String, Value>, key: &str) -> [f64; 3] {
@@ -165,20 +172,56 @@ fn the_direct_source_carries_the_gyro_bias_into_the_pointing_as_the_pd_law_predi
     assert!(final_error.iter().zip(predicted).all(|(e, p)| e.abs() < 1.3 * p + 0.002), "{final_error:?}");
 }
 
+/// The spacecraft's gyro removed, and with it the checks that read it.
+fn without_gyro(doc: &mut Table) {
+    let sensors = doc.get_mut("spacecraft").unwrap().get_mut("sensors").unwrap().as_table_mut().unwrap();
+    sensors.remove("gyro");
+    let fdir = doc.get_mut("fsw").unwrap().get_mut("fdir").unwrap().as_table_mut().unwrap();
+    fdir.remove("gyro_check_deg_s");
+    fdir.remove("gyro_dropout_s");
+}
+
+/// The whole `[ci]` sequence on the `gyroless` source, gyro removed: from the 5°/s-per-axis
+/// tumble B-dot and the wheels damp on the rate from the magnetometer's and the sun's
+/// directions (the star tracker cannot track above 1°/s), sun acquisition flies the sun
+/// law on it, and the star tracker's §7.2.6 rate takes over once it tracks. The
+/// magnetometer's direction noise is its 50 nT on the ~30 µT field at 700 km: 0.1°.
+#[test]
+fn gyroless_in_every_mode_without_a_gyro_flies_the_ci_acquisition_within_its_pass_table() {
+    let modes = ["rate_damping", "sun_acquisition", "fine_pointing", "slew"];
+    let text = variant(&modes, &[("estimator", "gyroless")], |doc| {
+        without_gyro(doc);
+        let fsw = doc.get_mut("fsw").unwrap().as_table_mut().unwrap();
+        let estimator: Table = toml::from_str("magnetometer_sigma_deg = 0.1").unwrap();
+        fsw.insert("estimator".to_owned(), Toml::Table(estimator));
+    });
+    let f = fly(&text, true);
+    let s = &f.summary;
+    let peak = axes(s, "peak_pointing_error");
+    println!("gyroless, no gyro, ci: modes entered {:?}", f.entered);
+    println!(
+        "gyroless, no gyro, ci: peak [{:.4}, {:.4}, {:.4}] deg  rms [{:.4}, {:.4}, {:.4}] deg after 1200 s",
+        peak[0], peak[1], peak[2], f.rms[0], f.rms[1], f.rms[2]
+    );
+    let sequence: Vec<&str> = f.entered.iter().map(|(m, _)| *m).collect();
+    assert_eq!(sequence, ["rate_damping", "sun_acquisition", "fine_pointing"]);
+    let failed: Vec<&String> = s.keys().filter(|k| k.ends_with(".verdict") && s[*k] != "pass").collect();
+    assert!(s["passed"] == Value::Bool(true), "{failed:?}");
+    // [ci.pass]: 0.05 deg after 1200 s.
+    assert!(peak.iter().all(|p| *p < 0.05), "{peak:?}");
+}
+
 /// `leo_rw_slew`'s spacecraft without its gyro, at rest on its fine-pointing target, in
 /// `fine_pointing` on the `gyroless` source for one orbit.
 fn gyroless_hold() -> String {
     let target = aocs::resolve::units::quaternion_321([81.8 * DEG, 0.0, -150.0 * DEG]);
     variant(&[], &[], |doc| {
+        without_gyro(doc);
         let sc = doc.get_mut("spacecraft").unwrap().as_table_mut().unwrap();
         sc.insert("initial_attitude_q".to_owned(), Toml::Array(target.q.iter().map(|x| Toml::Float(*x)).collect()));
         sc.insert("initial_rate_deg_s".to_owned(), Toml::Array(vec![Toml::Float(0.0); 3]));
-        sc.get_mut("sensors").unwrap().as_table_mut().unwrap().remove("gyro");
         let fsw = doc.get_mut("fsw").unwrap().as_table_mut().unwrap();
         fsw.insert("initial_mode".to_owned(), Toml::String("fine_pointing".to_owned()));
-        let fdir = fsw.get_mut("fdir").unwrap().as_table_mut().unwrap();
-        fdir.remove("gyro_check_deg_s");
-        fdir.remove("gyro_dropout_s");
         let hold: Table =
             toml::from_str("mode = 'fine_pointing'\nestimator = 'gyroless'\nsafe_on = ['star_tracker_invalid']")
                 .unwrap();

@@ -6,7 +6,7 @@ use aocs_fsw::actuation::PwmLaw;
 use aocs_fsw::actuation::{BdotConfig, WheelSaturation, WheelSetConfig};
 use aocs_fsw::attitude::EulerSequence;
 use aocs_fsw::capacity::{MAX_TRANSITIONS_PER_MODE, MAX_WHEELS};
-use aocs_fsw::estimation::{MekfConfig, RateEstimatorConfig};
+use aocs_fsw::estimation::{MekfConfig, RateEstimatorConfig, VectorRateConfig};
 use aocs_fsw::fsw::{
     EstimatorConfig, Fsw, FswConfig, InputLimits, PointingConfig, ProfileParameters, RateDampingConfig, SlewLimits,
     SunPointingConfig, UnloadingConfig, WheelsConfig,
@@ -370,6 +370,10 @@ pub fn fsw_config(s: &ScenarioFile) -> Result<FswConfig, Failure> {
         profile_parameters: ProfileParameters {
             integral: IntegralConfig { zero: f.pid.integral_zero_rad_s, limit_fraction: f.pid.integral_limit_fraction },
             rate_filter: RateEstimatorConfig { bandwidth: f.gyroless.bandwidth_rad_s, max_gap: f.gyroless.max_gap_s },
+            vector_rate: VectorRateConfig {
+                bandwidth: f.gyroless.direction_bandwidth_rad_s,
+                ..VectorRateConfig::default()
+            },
             filtered_pd: FilteredPdConfig {
                 filter_time_constant: f.filtered_pd.filter_time_constant_s,
                 integrator_zero: f.filtered_pd.integrator_zero_rad_s,

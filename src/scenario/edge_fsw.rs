@@ -462,9 +462,13 @@ pub struct Gyroless {
     /// Longest star-tracker gap before the estimate restarts \[s\].
     #[schemars(extend("x-unit" = "s"), transform = gt(0.0))]
     pub max_gap_s: f64,
+    /// Bandwidth of the two-stage filter of the rate from the magnetometer's and the sun's
+    /// directions, flown while the star tracker does not track [rad/s].
+    #[schemars(extend("x-unit" = "rad/s"), transform = gt(0.0))]
+    pub direction_bandwidth_rad_s: f64,
 }
 
-defaults!(Gyroless { bandwidth_rad_s: 1.0, max_gap_s: 1.0 });
+defaults!(Gyroless { bandwidth_rad_s: 1.0, max_gap_s: 1.0, direction_bandwidth_rad_s: 0.1 });
 
 /// A guard kind.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]

@@ -68,7 +68,7 @@
  * `aocs_fsw_size()` bytes), for a static buffer:
  * `static _Alignas(AOCS_FSW_STORAGE_ALIGN) unsigned char storage[AOCS_FSW_STORAGE_BYTES];`
  */
-#define AOCS_FSW_STORAGE_BYTES 32768
+#define AOCS_FSW_STORAGE_BYTES 36864
 
 /**
  * Alignment that suffices for the flight software's storage on every supported
@@ -79,7 +79,7 @@
 /**
  * `sizeof(aocs_fsw_config)` on every target (only fixed-width integers and `double`).
  */
-#define AOCS_SIZEOF_FSW_CONFIG 9808
+#define AOCS_SIZEOF_FSW_CONFIG 9824
 
 /**
  * `sizeof(aocs_sensor_frame)`.
@@ -1265,6 +1265,15 @@ typedef struct aocs_profile_parameters {
    * Longest star-tracker gap before that filter restarts [s].
    */
   aocs_real rate_filter_max_gap;
+  /**
+   * Bandwidth of the `AOCS_SOURCE_GYROLESS` rate from the measured directions
+   * (magnetometer, sun), flown while the star tracker does not track [rad/s].
+   */
+  aocs_real vector_rate_bandwidth;
+  /**
+   * Longest gap without a direction before that rate restarts [s].
+   */
+  aocs_real vector_rate_max_gap;
   /**
    * Noise-filter time constant τ of `AOCS_LAW_FILTERED_PD` (Eq. 9.4.5) [s].
    */

@@ -38,13 +38,13 @@ pub const AOCS_PARAMETER_NAME_LEN: usize = 64;
 /// Storage that holds the flight software on every supported target (at least
 /// `aocs_fsw_size()` bytes), for a static buffer:
 /// `static _Alignas(AOCS_FSW_STORAGE_ALIGN) unsigned char storage[AOCS_FSW_STORAGE_BYTES];`
-pub const AOCS_FSW_STORAGE_BYTES: usize = 32768;
+pub const AOCS_FSW_STORAGE_BYTES: usize = 36864;
 /// Alignment that suffices for the flight software's storage on every supported
 /// target (at least `aocs_fsw_align()`).
 pub const AOCS_FSW_STORAGE_ALIGN: usize = 8;
 
 /// `sizeof(aocs_fsw_config)` on every target (only fixed-width integers and `double`).
-pub const AOCS_SIZEOF_FSW_CONFIG: usize = 9808;
+pub const AOCS_SIZEOF_FSW_CONFIG: usize = 9824;
 /// `sizeof(aocs_sensor_frame)`.
 pub const AOCS_SIZEOF_SENSOR_FRAME: usize = 400;
 /// `sizeof(aocs_telecommand)`.

@@ -7,7 +7,7 @@ use crate::convert::out_of_range;
 use aocs_fsw::ConfigError;
 use aocs_fsw::actuation::PwmLaw;
 use aocs_fsw::attitude::EulerSequence;
-use aocs_fsw::estimation::RateEstimatorConfig;
+use aocs_fsw::estimation::{RateEstimatorConfig, VectorRateConfig};
 use aocs_fsw::fsw::ProfileParameters;
 use aocs_fsw::laws::{FilteredPdConfig, IntegralConfig, LawChoice};
 use aocs_fsw::modes::{Actuation, AttitudeSource, ModeProfile, ThrusterModulation};
@@ -95,6 +95,11 @@ pub struct aocs_profile_parameters {
     pub rate_filter_bandwidth: aocs_real,
     /// Longest star-tracker gap before that filter restarts \[s\].
     pub rate_filter_max_gap: aocs_real,
+    /// Bandwidth of the `AOCS_SOURCE_GYROLESS` rate from the measured directions
+    /// (magnetometer, sun), flown while the star tracker does not track [rad/s].
+    pub vector_rate_bandwidth: aocs_real,
+    /// Longest gap without a direction before that rate restarts \[s\].
+    pub vector_rate_max_gap: aocs_real,
     /// Noise-filter time constant τ of `AOCS_LAW_FILTERED_PD` (Eq. 9.4.5) \[s\].
     pub filter_time_constant: aocs_real,
     /// Integrator zero ω_z of `AOCS_LAW_FILTERED_PD` [rad/s]; 0 for no integrator.
@@ -168,6 +173,7 @@ impl TryFrom<&aocs_profile_parameters> for ProfileParameters {
         Ok(Self {
             integral: IntegralConfig { zero: p.integral_zero, limit_fraction: p.integral_limit_fraction },
             rate_filter: RateEstimatorConfig { bandwidth: p.rate_filter_bandwidth, max_gap: p.rate_filter_max_gap },
+            vector_rate: VectorRateConfig { bandwidth: p.vector_rate_bandwidth, max_gap: p.vector_rate_max_gap },
             filtered_pd: FilteredPdConfig {
                 filter_time_constant: p.filter_time_constant,
                 integrator_zero: (p.integrator_zero != 0.0).then_some(p.integrator_zero),
@@ -184,6 +190,8 @@ impl From<&ProfileParameters> for aocs_profile_parameters {
             integral_limit_fraction: p.integral.limit_fraction,
             rate_filter_bandwidth: p.rate_filter.bandwidth,
             rate_filter_max_gap: p.rate_filter.max_gap,
+            vector_rate_bandwidth: p.vector_rate.bandwidth,
+            vector_rate_max_gap: p.vector_rate.max_gap,
             filter_time_constant: p.filtered_pd.filter_time_constant,
             integrator_zero: p.filtered_pd.integrator_zero.unwrap_or(0.0),
             pwm_law: p.pwm as u8,

@@ -84,6 +84,15 @@ impl RateEstimator {
         self.last = RateEstimate::default();
     }
 
+    /// Starts the noise filter from `rate` [rad/s] (known from another estimate) if it
+    /// has no state, so that a hand-over to this estimate does not begin with the
+    /// transient of a single raw difference: the next valid step filters from `rate`.
+    pub fn seed(&mut self, rate: &Vector3) {
+        if self.stages.is_none() && rate.iter().all(|x| x.is_finite()) {
+            self.stages = Some((*rate, *rate));
+        }
+    }
+
     /// Processes the measured quaternion `measured` taken `dt` \[s\] after the previous one.
     pub fn step(&mut self, measured: &Quaternion, dt: f64) -> RateEstimate {
         let q = match measured.try_normalize() {

@@ -2,13 +2,18 @@
 //! tracker or a TRIAD fix (sun and magnetometer, or sun and earth sensor), propagated
 //! on the gyros and updated with whatever attitude sensors are valid this cycle; and
 //! the sensor-only sources a mode may fly instead ([`AttitudeSource`]): the star
-//! tracker with the rate of Sidi §7.2.6, or the star tracker and gyro as they come.
+//! tracker with the rate of Sidi §7.2.6 (and, while it cannot track, the rate from the
+//! magnetometer's and the sun's directions, [`VectorRateEstimator`]), or the star
+//! tracker and gyro as they come.
 
 use super::{CheckedFrame, EstimatorConfig};
 use crate::Vector3;
 use crate::attitude::{Quaternion, propagate, rate_between};
 use crate::error::ConfigError;
-use crate::estimation::{Mekf, RateEstimator, RateEstimatorConfig, RateStatus, Update, nadir_from_angles, triad};
+use crate::estimation::{
+    Direction, MAX_DIRECTIONS, Mekf, Momentum, RateEstimator, RateEstimatorConfig, RateStatus, Update,
+    VectorRateConfig, VectorRateEstimator, nadir_from_angles, triad,
+};
 use crate::modes::AttitudeSource;
 
 /// Which sensors were used this cycle (for telemetry).
@@ -48,6 +53,11 @@ pub struct AttitudeDetermination {
     tracking_lost: bool,
     /// The §7.2.6 rate filter, when a mode flies [`AttitudeSource::Gyroless`].
     rate_filter: Option<RateEstimator>,
+    /// The §7.2.6 filter has a valid rate since it last (re)started.
+    tracker_rate: bool,
+    /// The rate from the measured directions, when a mode flies
+    /// [`AttitudeSource::Gyroless`]: its rate while the star tracker does not track.
+    vector_rate: Option<VectorRateEstimator>,
 }
 
 /// Attitude and rate straight from the sensors.
@@ -66,15 +76,16 @@ impl AttitudeDetermination {
     /// # Errors
     /// See [`Mekf::try_new`].
     /// The sensor-only state is kept when `sensed` (some mode flies a sensor-only
-    /// source), and the rate filter built when `rate_filter` is given (some mode flies
-    /// [`AttitudeSource::Gyroless`]).
+    /// source), and the rate estimators built when `gyroless` is given (some mode flies
+    /// [`AttitudeSource::Gyroless`]): the §7.2.6 filter and the rate from directions.
     ///
     /// # Errors
-    /// See [`Mekf::try_new`] and [`RateEstimator::try_new`].
+    /// See [`Mekf::try_new`], [`RateEstimator::try_new`] and
+    /// [`VectorRateEstimator::try_new`].
     pub fn try_new(
         config: EstimatorConfig,
         sensed: bool,
-        rate_filter: Option<RateEstimatorConfig>,
+        gyroless: Option<(RateEstimatorConfig, VectorRateConfig)>,
     ) -> Result<Self, ConfigError> {
         Ok(Self {
             filter: Mekf::try_new(config.mekf)?,
@@ -87,7 +98,9 @@ impl AttitudeDetermination {
             sensed: None,
             fix_time: None,
             tracking_lost: false,
-            rate_filter: rate_filter.map(RateEstimator::try_new).transpose()?,
+            rate_filter: gyroless.map(|(r, _)| RateEstimator::try_new(r)).transpose()?,
+            tracker_rate: false,
+            vector_rate: gyroless.map(|(_, v)| VectorRateEstimator::try_new(v)).transpose()?,
         })
     }
 
@@ -115,9 +128,13 @@ impl AttitudeDetermination {
     }
 
     /// Inertial body rate [rad/s]: the filter's bias-corrected gyro (the last good
-    /// sample), the differentiated star tracker, or the gyro as measured.
+    /// sample), the differentiated star tracker (while it tracks; else the rate from the
+    /// measured directions while that is valid), or the gyro as measured.
     pub fn rate(&self) -> Vector3 {
+        let directions = self.vector_rate.as_ref().map(|v| v.estimate()).filter(|e| e.status == RateStatus::Valid);
         match (self.source, &self.sensed) {
+            (AttitudeSource::Gyroless, Some(s)) if self.tracker_rate && !self.tracking_lost => s.differentiated,
+            (AttitudeSource::Gyroless, _) if directions.is_some() => directions.map_or(Vector3::zeros(), |e| e.rate),
             (AttitudeSource::Gyroless, Some(_)) if self.tracking_lost => Vector3::zeros(),
             (AttitudeSource::Gyroless, Some(s)) => s.differentiated,
             (AttitudeSource::Direct, Some(s)) => s.gyro,
@@ -140,11 +157,13 @@ impl AttitudeDetermination {
     }
 
     /// One cycle: propagate over `checked.dt`, initialise if possible, then update.
+    /// `momentum` (inertia and this cycle's wheel momentum) propagates the rate from the
+    /// directions.
     ///
     /// The rate is the bias-corrected gyro when valid; without a gyro it is the rate
     /// between the last two star-tracker attitudes (gyroless, [`rate_between`]), and
     /// without either the last rate is held (a short outage).
-    pub fn step(&mut self, checked: &CheckedFrame) -> UpdatesUsed {
+    pub fn step(&mut self, checked: &CheckedFrame, momentum: &Momentum) -> UpdatesUsed {
         let f = &checked.frame;
         let tracker = f.star_tracker.valid.then_some(f.star_tracker.value);
         if f.gyro.valid {
@@ -155,6 +174,9 @@ impl AttitudeDetermination {
         }
         self.last_star_tracker = tracker;
         self.filter.propagate(&(self.rate + self.filter.bias()), checked.dt);
+        if let Some(v) = self.vector_rate.as_mut() {
+            v.step(&directions(checked, &self.config), attitude_fix(checked).as_ref(), momentum, checked.dt);
+        }
         if self.keeps_sensed {
             self.sense(checked);
         }
@@ -167,18 +189,29 @@ impl AttitudeDetermination {
 
     /// The sensor-only state: a star-tracker sample replaces the attitude, which is
     /// otherwise propagated on the source's rate; the samples pass the §7.2.6 rate
-    /// filter. (A TRIAD fix is not used: its coarse-sensor noise, differentiated, would
-    /// swamp the filter tuned for the star tracker.)
+    /// filter, which starts from the rate of the directions when that is valid (the
+    /// hand-over). (A TRIAD fix is not used: its coarse-sensor noise, differentiated,
+    /// would swamp the filter tuned for the star tracker.)
     fn sense(&mut self, checked: &CheckedFrame) {
         let f = &checked.frame;
         let fix = f.star_tracker.valid.then_some(f.star_tracker.value);
+        let handover = self.vector_rate.as_ref().map(|v| *v.estimate()).filter(|e| e.status == RateStatus::Valid);
         let differentiated = match (self.rate_filter.as_mut(), fix) {
             (Some(r), Some(q)) => {
                 let dt = self.fix_time.map_or(0.0, |t| f.time - t);
-                Some(r.step(&q, dt))
+                let e = r.step(&q, dt);
+                if let (Some(h), RateStatus::Initialising | RateStatus::Restarted) = (handover, e.status) {
+                    r.seed(&h.rate);
+                }
+                Some(e)
             }
             _ => None,
         };
+        match differentiated.map(|e| e.status) {
+            Some(RateStatus::Valid) => self.tracker_rate = true,
+            Some(RateStatus::Initialising | RateStatus::Restarted) => self.tracker_rate = false,
+            _ => {}
+        }
         if fix.is_some() {
             self.fix_time = Some(f.time);
         }
@@ -188,6 +221,7 @@ impl AttitudeDetermination {
             (Some(t), Some(r)) => f.time - t > r.config().max_gap,
             _ => false,
         };
+        self.tracker_rate &= !self.tracking_lost;
         let gyro = f.gyro.valid.then_some(f.gyro.value);
         let Some(s) = self.sensed.as_mut() else {
             self.sensed = fix.map(|attitude| SensedState {
@@ -259,6 +293,26 @@ impl AttitudeDetermination {
         let [star_tracker, sun, earth, magnetometer] = flags;
         UpdatesUsed { star_tracker, sun, earth, magnetometer, gated: used.gated, star_tracker_gated }
     }
+}
+
+/// This cycle's directions for [`VectorRateEstimator`] with their inertial references
+/// (navigation valid): the magnetometer's field, and the fine sun sensor's or else the
+/// coarse sun sensors' sun vector, each with its configured noise.
+fn directions(checked: &CheckedFrame, config: &EstimatorConfig) -> [Option<Direction>; MAX_DIRECTIONS] {
+    let f = &checked.frame;
+    let nav = f.navigation.valid.then_some(&f.navigation.value);
+    let field = nav.filter(|_| f.magnetometer.valid).map(|n| Direction {
+        body: f.magnetometer.value,
+        reference: n.magnetic_field,
+        sigma: config.magnetometer_sigma,
+    });
+    let sun = match (f.sun.valid, f.coarse_sun.valid) {
+        (true, _) => Some((f.sun.value, config.sun_sigma)),
+        (false, true) => Some((f.coarse_sun.value, config.coarse_sun_sigma)),
+        _ => None,
+    };
+    let sun = nav.zip(sun).map(|(n, (body, sigma))| Direction { body, reference: n.sun_direction, sigma });
+    [field, sun]
 }
 
 /// An absolute attitude from this cycle's sensors: the star tracker, else TRIAD on the

@@ -11,7 +11,7 @@ use crate::actuation::{BdotConfig, PwmLaw, WheelSaturation, WheelSetConfig};
 use crate::attitude::Quaternion;
 use crate::capacity::MAX_WHEELS;
 use crate::error::{ConfigError, Problem, positive, positive3};
-use crate::estimation::{MekfConfig, RateEstimatorConfig};
+use crate::estimation::{MekfConfig, RateEstimatorConfig, VectorRateConfig};
 use crate::laws::{FilteredPdConfig, IntegralConfig, LawChoice};
 use crate::modes::fdir::FdirConfig;
 use crate::modes::{
@@ -174,6 +174,10 @@ pub struct ProfileParameters {
     pub integral: IntegralConfig,
     /// Rate filter of the `gyroless` source (Sidi §7.2.6).
     pub rate_filter: RateEstimatorConfig,
+    /// The rate of the `gyroless` source from the measured directions, while the star
+    /// tracker does not track.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub vector_rate: VectorRateConfig,
     /// Noise filter and integrator of the `filtered_pd` law (Sidi Eq. 9.4.5).
     #[cfg_attr(feature = "serde", serde(default))]
     pub filtered_pd: FilteredPdConfig,
@@ -185,11 +189,13 @@ pub struct ProfileParameters {
 impl Default for ProfileParameters {
     /// [`IntegralConfig::default`]; a 1 rad/s rate filter (ten times the default
     /// pointing bandwidth) restarting after a 1 s star-tracker gap;
-    /// [`FilteredPdConfig::default`]; the momentum-matched PWM (Eq. 9.4.6).
+    /// [`VectorRateConfig::default`]; [`FilteredPdConfig::default`]; the
+    /// momentum-matched PWM (Eq. 9.4.6).
     fn default() -> Self {
         Self {
             integral: IntegralConfig::default(),
             rate_filter: RateEstimatorConfig { bandwidth: 1.0, max_gap: 1.0 },
+            vector_rate: VectorRateConfig::default(),
             filtered_pd: FilteredPdConfig::default(),
             pwm: PwmLaw::default(),
         }

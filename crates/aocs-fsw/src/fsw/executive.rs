@@ -15,6 +15,7 @@ use crate::actuation::Bdot;
 use crate::attitude::Quaternion;
 use crate::capacity::{MAX_THRUSTERS, MAX_WHEELS};
 use crate::error::{ConfigError, Problem, in_range, positive};
+use crate::estimation::Momentum;
 use crate::events::{Event, EventKind, EventList, Rejection};
 use crate::guidance::{Guidance, GuidanceConfig, PointingTarget, Reference};
 use crate::laws::{AttitudeLaw, ErrorLawConfig, FeedForward, LawChoice, LawOutput, LawParameters, LoopShape, PdGains};
@@ -156,7 +157,7 @@ impl Fsw {
                 config.estimator,
                 flies_source(&config, |s| s != AttitudeSource::Mekf),
                 flies_source(&config, |s| s == AttitudeSource::Gyroless)
-                    .then_some(config.profile_parameters.rate_filter),
+                    .then_some((config.profile_parameters.rate_filter, config.profile_parameters.vector_rate)),
             )?,
             guidance,
             law,
@@ -211,13 +212,13 @@ impl Fsw {
         self.correct_sun_bias(&mut checked);
         self.apply_telecommands(telecommands, now, &mut events);
         self.activate_pending(now, &mut events);
-        let updates = self.estimator.step(&checked);
         let count = self.config.wheels.map_or(0, |w| w.set.count);
         let momentum_wheel = self.config.momentum_wheel.map(|w| w.index);
         let (speeds, wheel_fault) = wheel_speeds(&checked, |i| i < count || momentum_wheel == Some(i));
+        let h_wheels = self.actuators.wheel_body_momentum(&speeds) + self.momentum_wheel_body(&speeds);
+        let updates = self.estimator.step(&checked, &Momentum { inertia: self.config.inertia, wheels: h_wheels });
         let mut faults = self.mask_faults(checked.faults);
         faults.set(Fault::WheelInvalid, wheel_fault);
-        let h_wheels = self.actuators.wheel_body_momentum(&speeds) + self.momentum_wheel_body(&speeds);
         let recovery = Recovery {
             estimator: &mut self.estimator,
             actuators: &mut self.actuators,

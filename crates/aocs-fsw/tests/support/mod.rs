@@ -59,9 +59,11 @@ pub fn with_profile(mut c: FswConfig, profile: ModeProfile) -> FswConfig {
 /// A profile for each law, source, actuation and thruster modulation choice, paired so
 /// that every choice flies: Euler-angle law on the gyroless source, DCM on the direct
 /// source, Euler axis on wheels, PID on PWPF thrusters, the filtered PD on PWM
-/// thrusters, time-optimal on the MEKF. (The four-thruster selection needs a set of
-/// four: `configs/four_thruster_hold.toml` flies it.)
-pub fn profiles() -> [ModeProfile; 6] {
+/// thrusters, time-optimal on the MEKF; and the quaternion law on the gyroless source,
+/// which rate damping and sun acquisition fly too (on the rate from the measured
+/// directions while the star tracker does not track). (The four-thruster selection
+/// needs a set of four: `configs/four_thruster_hold.toml` flies it.)
+pub fn profiles() -> [ModeProfile; 7] {
     let p = |law, source, actuation, thrusters| ModeProfile { law, source, actuation, thrusters };
     let (pwpf, pwm) = (ThrusterModulation::Pwpf, ThrusterModulation::Pwm);
     [
@@ -71,6 +73,7 @@ pub fn profiles() -> [ModeProfile; 6] {
         p(LawChoice::Pid, AttitudeSource::Mekf, Actuation::Thrusters, pwpf),
         p(LawChoice::FilteredPd, AttitudeSource::Mekf, Actuation::Thrusters, pwm),
         p(LawChoice::TimeOptimal, AttitudeSource::Mekf, Actuation::Auto, pwpf),
+        p(LawChoice::Quaternion, AttitudeSource::Gyroless, Actuation::Auto, pwpf),
     ]
 }
 
