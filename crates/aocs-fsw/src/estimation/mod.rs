@@ -4,6 +4,8 @@ mod covariance;
 mod earth_sensor;
 mod mekf;
 mod rate;
+#[cfg(test)]
+mod test_noise;
 mod triad;
 mod vector_rate;
 

@@ -149,25 +149,11 @@ fn raw_rate(previous: &Quaternion, current: &Quaternion, dt: f64) -> Vector3 {
 mod tests {
     use super::*;
     use crate::attitude::propagate;
+    use crate::estimation::test_noise::Gauss;
     use std::vec::Vec;
 
     fn config() -> RateEstimatorConfig {
         RateEstimatorConfig { bandwidth: 0.5, max_gap: 1.0 }
-    }
-
-    /// Deterministic normal deviates (xorshift64* and Box-Muller), seeded.
-    struct Gauss(u64);
-    impl Gauss {
-        fn uniform(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            ((self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-        }
-        fn normal(&mut self) -> f64 {
-            let (u, v) = (self.uniform(), self.uniform());
-            (-2.0 * u.ln()).sqrt() * (2.0 * core::f64::consts::PI * v).cos()
-        }
     }
 
     #[test]

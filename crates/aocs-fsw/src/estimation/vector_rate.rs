@@ -300,25 +300,12 @@ fn solve(normal: &Matrix3<f64>, rhs: &Vector3) -> Option<(Vector3, u8)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::estimation::test_noise::Gauss;
     use crate::estimation::triad;
     use std::vec::Vec;
 
-    /// Deterministic normal deviates (xorshift64* and Box-Muller), seeded.
-    struct Gauss(u64);
-    impl Gauss {
-        fn uniform(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            ((self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-        }
-        fn normal(&mut self) -> f64 {
-            let (u, v) = (self.uniform(), self.uniform());
-            (-2.0 * u.ln()).sqrt() * (2.0 * core::f64::consts::PI * v).cos()
-        }
-        fn vector(&mut self, sigma: f64) -> Vector3 {
-            Vector3::new(self.normal(), self.normal(), self.normal()) * sigma
-        }
+    fn gauss_vector(rng: &mut Gauss, sigma: f64) -> Vector3 {
+        Vector3::new(rng.normal(), rng.normal(), rng.normal()) * sigma
     }
 
     const DT: f64 = 0.1;
@@ -351,10 +338,10 @@ mod tests {
         sigma_s: Option<f64>,
     ) -> [Option<Direction>; MAX_DIRECTIONS] {
         let b = field(t);
-        let m = q.ref_to_body(&b.normalize()) + rng.vector(SIGMA_M * noise);
+        let m = q.ref_to_body(&b.normalize()) + gauss_vector(rng, SIGMA_M * noise);
         let mag = Direction { body: m, reference: b, sigma: SIGMA_M };
         let sun = sigma_s.map(|s| Direction {
-            body: q.ref_to_body(&sun()) + rng.vector(s * noise),
+            body: q.ref_to_body(&sun()) + gauss_vector(rng, s * noise),
             reference: sun(),
             sigma: s,
         });
