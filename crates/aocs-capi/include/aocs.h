@@ -15,7 +15,7 @@
  * Version of the binary interface: raised whenever a struct layout, a constant or a
  * function signature changes. Compare it with `aocs_abi_version()` at start-up.
  */
-#define AOCS_ABI_VERSION 2
+#define AOCS_ABI_VERSION 3
 
 /**
  * Width of `aocs_real` in bits (64: `double`).

@@ -13,7 +13,7 @@ pub type aocs_real = f64;
 
 /// Version of the binary interface: raised whenever a struct layout, a constant or a
 /// function signature changes. Compare it with `aocs_abi_version()` at start-up.
-pub const AOCS_ABI_VERSION: u32 = 2;
+pub const AOCS_ABI_VERSION: u32 = 3;
 /// Width of `aocs_real` in bits (64: `double`).
 pub const AOCS_REAL_BITS: u32 = 64;
 
