@@ -4,6 +4,7 @@
 //! `Fsw.example_config()` returns a complete one to start from), checked by
 //! `Fsw::try_new`; unknown keys are rejected.
 
+use aocs::resolve::{Overrides, resolve};
 use aocs_fsw::attitude::Quaternion;
 use aocs_fsw::capacity::MAX_WHEELS;
 use aocs_fsw::fsw::{Commands, Fsw as RustFsw, FswConfig, StepOutput as RustStepOutput, Telecommand, Telemetry};
@@ -15,6 +16,8 @@ use pyo3::types::{PyDict, PyList};
 use crate::convert::{np1, np3, quaternion};
 use crate::errors::from_fsw;
 use crate::laws::law_output;
+use crate::run::{check_ci, scenario_of};
+use crate::scenario::scenario_error;
 use crate::sensor_frame::sensor_frame;
 use crate::strict::{decode, encode};
 
@@ -152,6 +155,20 @@ impl Fsw {
             Some(c) => decode::<FswConfig>(c, "config")?,
         };
         Ok(Self { fsw: RustFsw::try_new(config).map_err(|e| from_fsw(py, e))? })
+    }
+
+    /// The flight software of a scenario, built as ``aocs run`` builds it (the runner's
+    /// ``aocs::resolve::resolve``): ``scenario`` is an :class:`aocs.Scenario`, a path, the
+    /// name of a shipped scenario or TOML text; ``ci`` selects its ``[ci]`` variant. Raises
+    /// ``aocs.ScenarioError`` for a scenario the runner rejects.
+    #[staticmethod]
+    #[pyo3(signature = (scenario, ci = false))]
+    fn from_scenario(py: Python<'_>, scenario: &Bound<'_, PyAny>, ci: bool) -> PyResult<Self> {
+        let s = scenario_of(py, scenario)?;
+        check_ci(py, s.get(), ci)?;
+        let overrides = Overrides { ci, ..Overrides::default() };
+        let resolved = resolve(&s.get().inner, &overrides).map_err(|e| scenario_error(py, &e))?;
+        Ok(Self { fsw: resolved.fsw })
     }
 
     /// The example configuration (a small three-axis LEO spacecraft with four pyramid

@@ -241,6 +241,20 @@ pub fn scenario_of(py: Python<'_>, scenario: &Bound<'_, PyAny>) -> PyResult<Py<S
     }
 }
 
+/// `aocs.ScenarioError` when `ci` asks for the `[ci]` variant of a scenario without one.
+///
+/// # Errors
+/// That error.
+pub fn check_ci(py: Python<'_>, scenario: &Scenario, ci: bool) -> PyResult<()> {
+    if ci && scenario.inner.edge.ci.is_none() {
+        return Err(scenario_error(
+            py,
+            &RustError::file(&scenario.inner.file, "--ci needs a [ci] table in the scenario"),
+        ));
+    }
+    Ok(())
+}
+
 /// Runs a scenario closed loop, as ``aocs run`` does, without holding the GIL.
 ///
 /// ``scenario`` is an :class:`aocs.Scenario`, a path, the name of a shipped scenario
@@ -266,9 +280,7 @@ pub fn run(
         s = Py::new(py, s.get().overridden(o)?)?;
     }
     let sc = s.get();
-    if ci && sc.inner.edge.ci.is_none() {
-        return Err(scenario_error(py, &RustError::file(&sc.inner.file, "--ci needs a [ci] table in the scenario")));
-    }
+    check_ci(py, sc, ci)?;
     if let Some(d) = duration.filter(|d| !(d.is_finite() && *d > 0.0)) {
         return Err(PyValueError::new_err(format!("duration must be finite and > 0 s, got {d}")));
     }

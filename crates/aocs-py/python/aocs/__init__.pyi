@@ -372,6 +372,9 @@ class Fsw:
 
     def __init__(self, config: Optional[Mapping[str, Any]] = None) -> None: ...
     @staticmethod
+    def from_scenario(scenario: Union[Scenario, PathLike], ci: bool = False) -> Fsw:
+        """The flight software of a scenario, built as ``aocs run`` builds it."""
+    @staticmethod
     def example_config() -> dict[str, Any]:
         """The example three-axis configuration as a dict."""
     def step(self, sensors: Union[SensorFrame, Any], telecommands: Optional[Sequence[Mapping[str, Any]]] = None) -> StepOutput:
