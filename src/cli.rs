@@ -340,6 +340,7 @@ fn run_command(args: &RunArgs) -> Exit {
         plots: args.plots,
         fail_plot_write: args.test_fail_plot_write,
         fail_mcap_after_bytes: args.test_fail_mcap_after_bytes,
+        watch: None,
     };
     let dir = run::out_dir(&resolved.spec, &options);
     if let Err(message) = run::check_room(&resolved.rates, &dir, args.max_output) {

@@ -158,6 +158,8 @@ pub struct RunOptions {
     pub fail_plot_write: bool,
     /// Test hook: fail every MCAP write past this many bytes.
     pub fail_mcap_after_bytes: Option<u64>,
+    /// Kept up to date with the run's time and mode (for a progress display elsewhere).
+    pub watch: Option<std::sync::Arc<crate::progress::Watch>>,
 }
 
 /// The output directory of a run.
@@ -301,12 +303,12 @@ pub fn execute_on(spec: &RunSpec, h: &mut Harness, options: &RunOptions, dir: &P
     };
     let criteria = &spec.criteria;
     let mut record = Record::new(criteria.settle, criteria.pointing_after, h.hardware().thrusters.len());
-    let mut progress = Progress::new(spec.duration, options.quiet);
+    let mut progress = Progress::new(spec.duration, options.quiet).watched(options.watch.clone());
     let stop = |step: u64| {
         interrupt.signal().or(options.interrupt_after_steps.filter(|n| step >= *n).map(|_| Signal::Interrupt))
     };
     let mut exit = drive(h, &mut record, Some(&mut log), &stop, &mut progress);
-    progress.finish();
+    progress.finish(h.time(), h.fsw().mode().name());
     let mut code = match &exit {
         ExitReason::Completed => Exit::Pass,
         ExitReason::Interrupted(s) => Exit::Interrupted(*s),

@@ -17,6 +17,7 @@ pub mod plant;
 pub mod plant_config;
 pub mod pwpf;
 pub mod run;
+pub mod run_progress;
 pub mod scenario;
 pub mod sensor_frame;
 pub mod shipped;

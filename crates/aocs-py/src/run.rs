@@ -3,10 +3,12 @@
 //! arrays read back from the MCAP log it wrote.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use aocs::interrupt::Interrupt;
 use aocs::output::{MCAP_FILE, SUMMARY_FILE};
+use aocs::progress::Watch;
 use aocs::resolve::{Overrides, resolve};
 use aocs::run::{DEFAULT_MAX_OUTPUT, Exit, RunOptions, check_room, execute};
 use aocs::scenario::ScenarioError as RustError;
@@ -18,6 +20,7 @@ use pyo3::types::{PyDict, PyList};
 use crate::convert::np1;
 use crate::convert::{count_or_none, real_or_none};
 use crate::mcap_read::{self, Column, Columns, RunData};
+use crate::run_progress::Reporter;
 use crate::scenario::{Scenario, load_scenario, scenario_error};
 
 /// The time histories and summary of a run. Arrays are numpy ``float64``; SI unless the
@@ -171,13 +174,14 @@ fn run_in_scratch(
     scenario: &Scenario,
     overrides: Overrides,
     mcap: Option<&Path>,
+    watch: Option<Arc<Watch>>,
     interrupt: &Interrupt,
 ) -> Result<Outcome, Failure> {
     let resolved = resolve(&scenario.inner, &overrides).map_err(Failure::Scenario)?;
     let dir = scratch_dir().map_err(|e| Failure::Io(format!("cannot create a scratch directory: {e}")))?;
     check_room(&resolved.rates, &dir, DEFAULT_MAX_OUTPUT)
         .map_err(|e| Failure::Runtime(format!("{}: {e}", scenario.inner.file)))?;
-    let options = RunOptions { force: true, quiet: true, ..RunOptions::default() };
+    let options = RunOptions { force: true, quiet: true, watch, ..RunOptions::default() };
     let exit = execute(resolved, &options, &dir, interrupt);
     let result = read_outputs(&dir).and_then(|(data, summary)| {
         if let Some(target) = mcap {
@@ -191,14 +195,18 @@ fn run_in_scratch(
     result
 }
 
-/// Runs `work` on a thread of its own without the GIL, checking for Python signals every
-/// 50 ms: on Ctrl-C (`KeyboardInterrupt`, or any exception a signal handler raises) the
-/// run is asked to stop, finishes its files as the CLI does on SIGINT, and the
-/// exception is raised.
+/// Runs `work` on a thread of its own without the GIL, checking for Python signals and
+/// giving `reporter` the run's progress every 50 ms: on Ctrl-C (`KeyboardInterrupt`, or
+/// any exception a signal handler or the progress callable raises) the run is asked to
+/// stop, finishes its files as the CLI does on SIGINT, and the exception is raised.
 ///
 /// # Errors
-/// The exception the signal handler raised.
-fn run_interruptibly<T: Send>(py: Python<'_>, work: impl FnOnce(&Interrupt) -> T + Send) -> PyResult<T> {
+/// The exception the signal handler or the progress callable raised.
+fn run_interruptibly<T: Send>(
+    py: Python<'_>,
+    mut reporter: Option<&mut Reporter>,
+    work: impl FnOnce(&Interrupt) -> T + Send,
+) -> PyResult<T> {
     let interrupt = Interrupt::default();
     std::thread::scope(|scope| {
         let (tx, rx) = std::sync::mpsc::channel();
@@ -218,7 +226,8 @@ fn run_interruptibly<T: Send>(py: Python<'_>, work: impl FnOnce(&Interrupt) -> T
                     return Err(PyRuntimeError::new_err("the run's thread ended without a result"));
                 }
                 Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
-                    if let Err(e) = py.check_signals() {
+                    let reported = reporter.as_deref_mut().map_or(Ok(()), |r| r.report(py));
+                    if let Err(e) = py.check_signals().and(reported) {
                         interrupt.raise();
                         let _ = py.detach(move || rx.recv());
                         return Err(e);
@@ -261,11 +270,17 @@ pub fn check_ci(py: Python<'_>, scenario: &Scenario, ci: bool) -> PyResult<()> {
 /// (``"leo_rw_slew"``, :func:`aocs.scenarios`) or TOML text; ``overrides`` maps
 /// dotted keys to values (:meth:`Scenario.with_overrides`); ``seed``, ``ci`` and
 /// ``duration`` \[s\] are the CLI's ``--seed``, ``--ci`` and ``--duration``; ``mcap`` is a
-/// path to keep the MCAP log at. Returns a :class:`Run`. Raises ``aocs.ScenarioError`` for
-/// a scenario the runner rejects, ``ValueError`` for a bad ``duration``, ``OSError`` for
-/// a file that cannot be written, ``RuntimeError`` when the simulation fails.
+/// path to keep the MCAP log at; ``progress=True`` shows a progress bar (tqdm if
+/// installed, else a line on stderr), ``progress=callable`` calls
+/// ``callable(sim_time_s, duration_s, mode)`` up to five times a second and once at the
+/// end (an exception it raises stops the run and is raised). Returns a :class:`Run`.
+/// Raises ``aocs.ScenarioError`` for a scenario the runner rejects, ``ValueError`` for a
+/// bad ``duration``, ``OSError`` for a file that cannot be written, ``RuntimeError`` when
+/// the simulation fails.
+// One parameter per keyword argument of the Python function.
+#[allow(clippy::too_many_arguments)]
 #[pyfunction]
-#[pyo3(signature = (scenario, overrides = None, *, seed = None, ci = false, duration = None, mcap = None))]
+#[pyo3(signature = (scenario, overrides = None, *, seed = None, ci = false, duration = None, mcap = None, progress = None))]
 pub fn run(
     py: Python<'_>,
     scenario: &Bound<'_, PyAny>,
@@ -274,6 +289,7 @@ pub fn run(
     ci: bool,
     #[pyo3(from_py_with = real_or_none)] duration: Option<f64>,
     mcap: Option<PathBuf>,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Run> {
     let mut s = scenario_of(py, scenario)?;
     if let Some(o) = overrides {
@@ -285,7 +301,14 @@ pub fn run(
         return Err(PyValueError::new_err(format!("duration must be finite and > 0 s, got {d}")));
     }
     let overrides = Overrides { ci, duration, seed };
-    let outcome = run_interruptibly(py, |interrupt| run_in_scratch(sc, overrides, mcap.as_deref(), interrupt))?;
+    let mut reporter = Reporter::new(progress)?;
+    let watch = reporter.as_ref().map(Reporter::watch);
+    let outcome = run_interruptibly(py, reporter.as_mut(), |interrupt| {
+        run_in_scratch(sc, overrides, mcap.as_deref(), watch, interrupt)
+    })?;
+    if let Some(r) = reporter {
+        r.finish(py)?;
+    }
     match outcome {
         Ok(o) if o.exit == Exit::Runtime => {
             Err(PyRuntimeError::new_err(format!("{}: the run failed (see the summary's exit_reason)", sc.inner.file)))

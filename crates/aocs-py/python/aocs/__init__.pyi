@@ -7,7 +7,7 @@ their name carries a unit suffix; mode names are snake_case.
 
 import os
 import pathlib
-from typing import Any, Literal, Mapping, Optional, Sequence, Tuple, TypedDict, Union
+from typing import Any, Callable, Literal, Mapping, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -500,6 +500,7 @@ def run(
     ci: bool = False,
     duration: Optional[float] = None,
     mcap: Optional[PathLike] = None,
+    progress: Union[bool, None, Callable[[float, float, str], Any]] = None,
 ) -> Run:
     """Runs a scenario closed loop as ``aocs run`` does, without holding the GIL."""
 
