@@ -6,18 +6,23 @@
 use aocs::closed_loop::Harness;
 use aocs::closed_loop::events::What;
 use aocs::fsw::fsw::Telecommand;
+use aocs::fsw::modes::ModeId;
 use aocs::resolve::{Overrides, resolve};
 
 /// FSW cycles compared per scenario.
 const CYCLES: usize = 1_000;
 
-/// Steps a second, separately resolved FSW beside the harness of `name`; returns the
-/// cycles compared (fewer than [`CYCLES`] only for a run that ends first).
-fn compare(name: &str, overrides: &Overrides) -> usize {
+/// Steps a second, separately resolved FSW beside the harness of `name` (with `extra`
+/// telecommands on its timeline); returns the cycles compared (fewer than [`CYCLES`]
+/// only for a run that ends first) and the telecommands passed to both.
+fn compare(name: &str, overrides: &Overrides, extra: &[(f64, Telecommand)]) -> (usize, usize) {
     let scenario = aocs::shipped::find(std::path::Path::new(name)).unwrap().load_with(&[]).unwrap();
     let mut standalone = resolve(&scenario, overrides).unwrap().fsw;
     let mut harness = Harness::new(resolve(&scenario, overrides).unwrap()).unwrap();
-    let mut cycles = 0;
+    for (time, command) in extra {
+        harness.send_at(*time, *command);
+    }
+    let (mut cycles, mut telecommands) = (0, 0);
     while cycles < CYCLES && !harness.finished() {
         if harness.begin_step(&[]) {
             let sent: Vec<Telecommand> = harness
@@ -28,6 +33,7 @@ fn compare(name: &str, overrides: &Overrides) -> usize {
                     _ => None,
                 })
                 .collect();
+            telecommands += sent.len();
             let out = standalone.step(harness.frame(), &sent);
             // Debug text of f64 is its shortest round trip: equal text is equal bits
             // (and tells -0.0 from 0.0 and shows NaN, unlike `==`).
@@ -37,13 +43,14 @@ fn compare(name: &str, overrides: &Overrides) -> usize {
         }
         harness.end_step().unwrap();
     }
-    cycles
+    (cycles, telecommands)
 }
 
 #[test]
 fn every_shipped_scenario_flies_the_runners_flight_software() {
     for e in aocs::shipped::EMBEDDED {
-        assert_eq!(compare(e.name, &Overrides::default()), CYCLES, "{} ended before {CYCLES} FSW cycles", e.name);
+        let (cycles, _) = compare(e.name, &Overrides::default(), &[]);
+        assert_eq!(cycles, CYCLES, "{} ended before {CYCLES} FSW cycles", e.name);
     }
 }
 
@@ -52,7 +59,16 @@ fn the_ci_variants_fly_the_runners_flight_software() {
     for e in aocs::shipped::EMBEDDED {
         let scenario = aocs::shipped::find(std::path::Path::new(e.name)).unwrap().load_with(&[]).unwrap();
         if scenario.edge.ci.is_some() {
-            assert!(compare(e.name, &Overrides { ci: true, ..Overrides::default() }) > 0, "{}", e.name);
+            let (cycles, _) = compare(e.name, &Overrides { ci: true, ..Overrides::default() }, &[]);
+            assert!(cycles > 0, "{}", e.name);
         }
     }
+}
+
+/// The shipped timelines send nothing in the first 1,000 cycles: a command to safe mode
+/// at 50 s checks that telecommands reach both alike.
+#[test]
+fn a_telecommand_reaches_both_alike() {
+    let to_safe = (50.0, Telecommand::GoToMode(ModeId::Safe));
+    assert_eq!(compare("leo_rw_slew", &Overrides::default(), &[to_safe]), (CYCLES, 1));
 }
