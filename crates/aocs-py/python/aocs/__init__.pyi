@@ -7,7 +7,7 @@ their name carries a unit suffix; mode names are snake_case.
 
 import os
 import pathlib
-from typing import Any, Literal, Mapping, Optional, Sequence, Tuple, TypedDict, Union
+from typing import Any, Callable, Literal, Mapping, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -372,6 +372,9 @@ class Fsw:
 
     def __init__(self, config: Optional[Mapping[str, Any]] = None) -> None: ...
     @staticmethod
+    def from_scenario(scenario: Union[Scenario, PathLike], ci: bool = False) -> Fsw:
+        """The flight software of a scenario, built as ``aocs run`` builds it."""
+    @staticmethod
     def example_config() -> dict[str, Any]:
         """The example three-axis configuration as a dict."""
     def step(self, sensors: Union[SensorFrame, Any], telecommands: Optional[Sequence[Mapping[str, Any]]] = None) -> StepOutput:
@@ -497,6 +500,7 @@ def run(
     ci: bool = False,
     duration: Optional[float] = None,
     mcap: Optional[PathLike] = None,
+    progress: Union[bool, None, Callable[[float, float, str], Any]] = None,
 ) -> Run:
     """Runs a scenario closed loop as ``aocs run`` does, without holding the GIL."""
 
